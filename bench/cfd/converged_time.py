@@ -93,6 +93,25 @@ def foam_history(case, log):
     return times, vals, steps
 
 
+def pair_speedups(work, code):
+    """Speed-up of each repeat r (the 1- and 2-thread runs of r ran one after the other, so a
+    slow spell of the machine tends to hit both): t1_r / t2_r."""
+    pattern = "time_t{}_{}.log" if code == "flexflight-cfd" else "foam_time_t{}_{}.log"
+    ratios = []
+    for r in range(1, 100):
+        f1, f2 = (os.path.join(work, pattern.format(t, r)) for t in (1, 2))
+        if not (os.path.exists(f1) and os.path.exists(f2)):
+            break
+        if code == "flexflight-cfd":
+            c1, c2 = ours_cost(f1), ours_cost(f2)
+        else:
+            cells = foam_cells(os.path.join(work, "foam_time"))
+            c1, c2 = foam_cost(f1, cells), foam_cost(f2, cells)
+        if c1 and c2:
+            ratios.append(c1 / c2)
+    return ratios
+
+
 def summary(costs):
     costs = [c for c in costs if c is not None]
     if not costs:
@@ -123,6 +142,10 @@ def main(work):
                 files = sorted(glob.glob(os.path.join(work, f"foam_time_t{t}_*.log")))
                 cells = foam_cells(os.path.join(work, "foam_time")) if files else 0
                 costs[t] = summary([foam_cost(f, cells) for f in files])
+        # speedup_2t: median 1 thread / median 2 threads; _pairs_*: over the repeats' own ratios;
+        # _best: fastest 1-thread run / fastest 2-thread run (this VM's timings only ever get
+        # slower through other load, so the fastest run is the code's own cost).
+        pairs = pair_speedups(work, code)
         runs = [("2", "projectile_history.csv")] if code == "flexflight-cfd" else [("2", None)]
         if code == "flexflight-cfd":
             runs.append(("2 (order 1)", "projectile_o1_history.csv"))
@@ -151,6 +174,10 @@ def main(work):
                    "us_cell_iter_2t": fmt(costs[2][0]), "us_cell_iter_2t_min": fmt(costs[2][1]),
                    "us_cell_iter_2t_max": fmt(costs[2][2]),
                    "speedup_2t": fmt(costs[1][0] / costs[2][0]) if costs[1][0] and costs[2][0] else "",
+                   "speedup_2t_pairs_median": fmt(summary(pairs)[0]),
+                   "speedup_2t_pairs_min": fmt(summary(pairs)[1]),
+                   "speedup_2t_pairs_max": fmt(summary(pairs)[2]),
+                   "speedup_2t_best": fmt(costs[1][1] / costs[2][1]) if costs[1][1] and costs[2][1] else "",
                    "iterations_run": its[-1] if its else "",
                    "wall_run_s": fmt(times[-1], "{:.1f}") if times else "",
                    "converged_0.1pct": "yes" if i is not None else "no",

@@ -9,11 +9,11 @@
 # (projectile_sting.geo: the cylinder goes on to the outflow, no base wake).
 # Writes <work dir>/report.csv and report.txt.
 # Usage: run_benchmark.sh <flexflight-cfd> <work dir> [rhoCentralFoam budget s] [our iterations]
-# Environment: GEO; REPEATS (timing repeats, 3); PARTS ("ours foam": which code to run; a work
+# Environment: GEO; REPEATS (timing repeats, 5); PARTS ("ours foam": which code to run; a work
 # folder may be filled by two runs, one per part, at the same time); FOAM_ONLY=1 is PARTS=foam.
 set -euo pipefail
 EXE=$(realpath "$1"); WORK=$2; FOAM_BUDGET=${3:-1800}; OUR_ITERS=${4:-3000}
-REPEATS=${REPEATS:-3}
+REPEATS=${REPEATS:-5}
 GEO=${GEO:-projectile}
 PARTS=${PARTS:-ours foam}
 [ "${FOAM_ONLY:-0}" = 1 ] && PARTS=foam

@@ -101,15 +101,19 @@ TEST(CfdSolver, ResultDoesNotDependOnTheThreadCount) {
   so.maxIterations = 40;
   so.residualDrop = 100.0;
   StateField results[2];
+  std::vector<Vec5> residuals[2];  // the RMS reductions too (one partial sum per chunk)
   for (int t : {1, 2}) {
     ThreadPool pool(t);
     Solver s(mesh, gas, bc, SpatialOptions{}, so, pool);
     s.initialise(inf);
-    s.runSteady();
+    s.runSteady([&](const IterationRecord& r) { residuals[t - 1].push_back(r.residual); });
     results[t - 1] = s.state();
   }
   for (std::size_t c = 0; c < results[0].size(); ++c)
     ASSERT_EQ(results[0][c], results[1][c]) << "cell " << c;
+  ASSERT_EQ(residuals[0].size(), residuals[1].size());
+  for (std::size_t k = 0; k < residuals[0].size(); ++k)
+    ASSERT_EQ(residuals[0][k], residuals[1][k]) << "iteration " << k + 1;
 }
 
 TEST(CfdSolver, NonPhysicalStateStopsWithCellAndIteration) {

@@ -1,6 +1,7 @@
 #include "ff/cfd/lusgs.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace ff::cfd {
 
@@ -15,10 +16,11 @@ void LuSgs::solve(const StateField& u, const StateField& rhs, const std::vector<
                   const std::vector<double>& faceLambda, const std::vector<double>& faceGridSpeed,
                   StateField& du, ThreadPool& pool) const {
   du.resize(u.size());
-  const int nb = blocks();
-  const int nt = pool.size();
-  pool.run([&](int t) {
-    for (int b = t; b < nb; b += nt) sweepBlock(b, u, rhs, diagonal, faceLambda, faceGridSpeed, du);
+  // The blocks go to the threads first come, first served.
+  std::atomic<int> next{0};
+  pool.run([&](int) {
+    for (int b = next.fetch_add(1); b < blocks(); b = next.fetch_add(1))
+      sweepBlock(b, u, rhs, diagonal, faceLambda, faceGridSpeed, du);
   });
 }
 

@@ -63,8 +63,8 @@ Vec5 Solver::iterate(double cfl, double physicalDt, double bdfA, int iteration) 
   if (physicalDt > 0.0) physicalSource(physicalDt, bdfA);
   const auto& lsum = spatial_.cellSpectralRadius();
   Vec5 sum = Vec5::Zero();
-  std::vector<Vec5> partial(static_cast<std::size_t>(pool_.size()), Vec5::Zero());
-  pool_.parallelFor(nc, [&](int b, int e, int t) {
+  std::vector<Vec5> partial(static_cast<std::size_t>(ThreadPool::chunks(nc)), Vec5::Zero());
+  pool_.parallelFor(nc, [&](int b, int e, int chunk) {
     Vec5 s = Vec5::Zero();
     for (int c = b; c < e; ++c) {
       diag_[c] = lsum[c] / (cfl * cflFactor_[c]) +
@@ -73,16 +73,17 @@ Vec5 Solver::iterate(double cfl, double physicalDt, double bdfA, int iteration) 
       s += rv.cwiseProduct(rv);
       r_[c] = -r_[c];
     }
-    partial[static_cast<std::size_t>(t)] = s;
+    partial[static_cast<std::size_t>(chunk)] = s;
   });
   for (const Vec5& s : partial) sum += s;
   const Vec5 rms = (sum / nc).cwiseSqrt();
   lusgs_.solve(u_, r_, diag_, spatial_.faceSpectralRadius(), spatial_.faceGridSpeed(), du_, pool_);
   // Check every updated state before committing any of them.
-  std::vector<int> bad(static_cast<std::size_t>(pool_.size()), std::numeric_limits<int>::max());
+  std::vector<int> bad(static_cast<std::size_t>(ThreadPool::chunks(nc)),
+                       std::numeric_limits<int>::max());
   scale_.resize(static_cast<std::size_t>(nc));
   const double keep = 1.0 - options_.updateLimit;
-  pool_.parallelFor(nc, [&](int b, int e, int t) {
+  pool_.parallelFor(nc, [&](int b, int e, int chunk) {
     for (int c = b; c < e; ++c) {
       double a = 1.0;
       if (options_.updateLimit > 0.0 && du_[c].allFinite()) {
@@ -97,7 +98,7 @@ Vec5 Solver::iterate(double cfl, double physicalDt, double bdfA, int iteration) 
       }
       scale_[c] = a;
       if (!isPhysical(gas_, u_[c] + a * du_[c])) {
-        bad[static_cast<std::size_t>(t)] = c;
+        bad[static_cast<std::size_t>(chunk)] = c;
         break;
       }
     }
