@@ -102,3 +102,24 @@ TEST(CfdThreadPool, SeveralPoolsInOneProcess) {
   }
   for (double g : got) EXPECT_EQ(g, expected);
 }
+
+TEST(CfdThreadPool, AThreadThatIsDoneTakesOverTheOthersChunks) {
+  // The first thread's share is slow (2 ms a chunk); the other thread, done with its own share,
+  // must take chunks of it from the back, and still every index runs exactly once.
+  ThreadPool pool(2);
+  const int n = 64 * 1024;
+  const int chunks = ThreadPool::chunks(n);
+  std::vector<std::thread::id> doneBy(static_cast<std::size_t>(chunks));
+  std::vector<int> visits(static_cast<std::size_t>(n), 0);
+  pool.parallelFor(n, [&](int b, int e, int chunk) {
+    if (chunk < chunks / 2) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    for (int i = b; i < e; ++i) ++visits[static_cast<std::size_t>(i)];
+    doneBy[static_cast<std::size_t>(chunk)] = std::this_thread::get_id();
+  });
+  for (int i = 0; i < n; ++i) ASSERT_EQ(visits[static_cast<std::size_t>(i)], 1) << i;
+  int takenOver = 0;
+  for (int k = 1; k < chunks / 2; ++k) takenOver += doneBy[static_cast<std::size_t>(k)] != doneBy[0];
+  EXPECT_GT(takenOver, 0) << "no chunk of the slow share was taken over";
+  EXPECT_EQ(doneBy[static_cast<std::size_t>(chunks / 2 - 1)] != doneBy[0], true)
+      << "the slow share's last chunk should go to the helper first";
+}

@@ -32,7 +32,8 @@ void spinThenWait(const std::atomic<T>& value, Pred ready) {
 }
 }  // namespace
 
-ThreadPool::ThreadPool(int threads) : threads_(std::max(1, threads)) {
+ThreadPool::ThreadPool(int threads)
+    : threads_(std::max(1, threads)), shares_(static_cast<std::size_t>(threads_)) {
   for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { workerLoop(t); });
 }
 

@@ -7,6 +7,7 @@
 // pool (an FMU between steps) sleeps.
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <thread>
 #include <vector>
@@ -28,10 +29,12 @@ class ThreadPool {
   /// Number of chunks parallelFor splits [0, n) into; depends on n only, not on the thread count.
   [[nodiscard]] static int chunks(int n) { return n <= 0 ? 0 : (n + chunkSize(n) - 1) / chunkSize(n); }
 
-  /// Splits [0, n) into chunks(n) contiguous chunks that the threads take in turn (first come,
-  /// first served, so a thread the machine slows down does less of the loop); body(begin, end,
-  /// chunk). The chunks do not depend on the thread count, so a reduction into one slot per chunk,
-  /// summed in chunk order, gives the same bits on any number of threads.
+  /// Splits [0, n) into chunks(n) contiguous chunks; body(begin, end, chunk). Thread t first works
+  /// through its own share of the chunks, front to back, so that every loop gives a cell to the
+  /// same thread (its data stays in that core's cache between loops); a thread that is done takes
+  /// the remaining chunks of the others from their back ends (a thread the machine slows down
+  /// does less). The chunks do not depend on the thread count, so a reduction into one slot per
+  /// chunk, summed in chunk order, gives the same bits on any number of threads.
   template <class Body>
   void parallelFor(int n, Body&& body) {
     const int size = chunkSize(n);
@@ -40,11 +43,14 @@ class ThreadPool {
       for (int k = 0; k < count; ++k) body(k * size, std::min(n, (k + 1) * size), k);
       return;
     }
-    std::atomic<int> next{0};
-    run([&](int) {
-      for (int k = next.fetch_add(1, std::memory_order_relaxed); k < count;
-           k = next.fetch_add(1, std::memory_order_relaxed))
-        body(k * size, std::min(n, (k + 1) * size), k);
+    for (int t = 0; t < threads_; ++t)
+      shares_[static_cast<std::size_t>(t)].reset(count * t / threads_, count * (t + 1) / threads_);
+    run([&](int t) {
+      const auto chunk = [&](int k) { body(k * size, std::min(n, (k + 1) * size), k); };
+      for (int k; (k = shares_[static_cast<std::size_t>(t)].takeFront()) >= 0;) chunk(k);
+      for (int o = 1; o < threads_; ++o)
+        for (int k; (k = shares_[static_cast<std::size_t>((t + o) % threads_)].takeBack()) >= 0;)
+          chunk(k);
     });
   }
 
@@ -53,7 +59,35 @@ class ThreadPool {
   static int chunkSize(int n) { return std::max(512, (n + 63) / 64); }
   void workerLoop(int index);
 
+  // The chunks [front, back) of one thread's share still to do, in one word so that the owner
+  // (front) and a helper (back) never take the same chunk.
+  struct alignas(64) Share {
+    std::atomic<std::uint64_t> range{0};
+    void reset(int front, int back) {
+      range.store(pack(front, back), std::memory_order_relaxed);
+    }
+    int takeFront() { return take(true); }
+    int takeBack() { return take(false); }
+
+   private:
+    static std::uint64_t pack(int front, int back) {
+      return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(front)) << 32) |
+             static_cast<std::uint32_t>(back);
+    }
+    int take(bool fromFront) {
+      std::uint64_t v = range.load(std::memory_order_relaxed);
+      for (;;) {
+        const int front = static_cast<int>(v >> 32);
+        const int back = static_cast<int>(v & 0xffffffffu);
+        if (front >= back) return -1;
+        const std::uint64_t next = fromFront ? pack(front + 1, back) : pack(front, back - 1);
+        if (range.compare_exchange_weak(v, next, std::memory_order_relaxed)) return fromFront ? front : back - 1;
+      }
+    }
+  };
+
   int threads_;
+  std::vector<Share> shares_;  // one per thread, refilled by every parallelFor
   std::vector<std::jthread> workers_;
   const std::function<void(int)>* task_ = nullptr;
   std::atomic<unsigned> generation_{0};  // bumped once per run(); workers start on a change
