@@ -6,28 +6,34 @@
 namespace ff::cfd {
 
 namespace {
-// Spin up to about this long for the value to change before sleeping on it.
-constexpr auto kSpin = std::chrono::microseconds(100);
+// Wait for the value to become ready: a few microseconds of busy polling, then polling that
+// yields the core (another runnable thread, say of a second process when the machine is
+// oversubscribed, runs instead; a pure busy wait would keep the very thread it waits for off the
+// core), then sleep on the value.
+// Measured on the 2-core VM (cfd_bdf2, small meshes, many short loops): sleeping at once 9.2 s;
+// 100 polls + 50 us of yielding 3.5 s alone and 6.9 s beside another 2-thread test (ctest -j2);
+// 2000 busy polls (no yielding) 3.5 s alone but 12.3 s beside the other test.
+constexpr int kBusyPolls = 100;  // a few microseconds of pause instructions
+constexpr auto kYieldFor = std::chrono::microseconds(50);
 
 template <class T, class Pred>
 void spinThenWait(const std::atomic<T>& value, Pred ready) {
   T seen = value.load(std::memory_order_acquire);
-  if (ready(seen)) return;
-  const auto until = std::chrono::steady_clock::now() + kSpin;
-  for (int k = 0;; ++k) {
-    for (int i = 0; i < 64; ++i) {
+  for (int i = 0; i < kBusyPolls; ++i) {
+    if (ready(seen)) return;
 #if defined(__x86_64__) || defined(__i386__)
-      __builtin_ia32_pause();
+    __builtin_ia32_pause();
 #endif
-      seen = value.load(std::memory_order_acquire);
-      if (ready(seen)) return;
-    }
-    if ((k & 7) == 7 && std::chrono::steady_clock::now() > until) break;
+    seen = value.load(std::memory_order_acquire);
   }
-  for (;;) {
+  const auto until = std::chrono::steady_clock::now() + kYieldFor;
+  while (!ready(seen) && std::chrono::steady_clock::now() < until) {
+    std::this_thread::yield();
+    seen = value.load(std::memory_order_acquire);
+  }
+  while (!ready(seen)) {
     value.wait(seen, std::memory_order_acquire);
     seen = value.load(std::memory_order_acquire);
-    if (ready(seen)) return;
   }
 }
 }  // namespace

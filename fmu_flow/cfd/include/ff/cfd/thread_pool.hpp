@@ -1,10 +1,10 @@
 #pragma once
 // A small persistent pool of threads for shared-memory loops.
 //
-// The hand-off between loops spins briefly before it sleeps: an iteration of the solver runs about
-// ten parallel loops, and waking a sleeping thread through the kernel costs tens of microseconds
-// on a virtual machine (a large share of a loop on a small mesh). The spin is bounded, so an idle
-// pool (an FMU between steps) sleeps.
+// The hand-off between loops polls briefly (busy, then yielding the core) before it sleeps: an
+// iteration of the solver runs about ten parallel loops, and waking a sleeping thread through the
+// kernel costs tens of microseconds on a virtual machine (a large share of a loop on a small
+// mesh). The polling is bounded, so an idle pool (an FMU between steps) sleeps.
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
