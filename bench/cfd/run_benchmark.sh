@@ -77,7 +77,10 @@ if ! command -v rhoCentralFoam > /dev/null; then
 fi
 set +u
 # shellcheck disable=SC1091
-[ -z "${WM_PROJECT_DIR:-}" ] && [ -f /usr/share/openfoam/etc/bashrc ] && source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1
+# (sourced from a function: OpenFOAM's bashrc reads its own arguments, and at the top level it
+# would see this script's, and try to source the flexflight-cfd binary given as an absolute path)
+foam_env() { source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1; }
+[ -z "${WM_PROJECT_DIR:-}" ] && [ -f /usr/share/openfoam/etc/bashrc ] && foam_env
 set -u
 MPIRUN="mpirun -np 2 --oversubscribe"; [ "$(id -u)" = 0 ] && MPIRUN="$MPIRUN --allow-run-as-root"
 [ -s projectile22.msh ] || gmsh projectile.msh -save -format msh22 -o projectile22.msh > gmsh22.log 2>&1  # the same mesh
