@@ -2,7 +2,7 @@
 // same diameter (a sting) to the outflow face of the box, so there is no base and no base wake.
 // Nose at the origin pointing to -x; wall = nose cone + cylinder (body to x = 10, sting beyond).
 SetFactory("OpenCASCADE");
-If (!Exists(s)) s = 1.3; EndIf  // size scale (about 215k tetrahedra)
+If (!Exists(s)) s = 1.24; EndIf  // size scale (about 200k tetrahedra; s = 1.3 gave 174k)
 D = 1.0; Ln = 3.0; Xout = 18.0;
 Cone(1) = {0, 0, 0, Ln, 0, 0, 0, D / 2};
 Cylinder(2) = {Ln, 0, 0, Xout + 1 - Ln, 0, 0, D / 2};

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
 
 #include "cfd_test_util.hpp"
 
@@ -63,6 +66,34 @@ TEST(CfdCommand, StopsOnANonPhysicalStateWithExitCode2) {
   std::stringstream ss;
   ss << log.rdbuf();
   EXPECT_NE(ss.str().find("non-physical state at iteration"), std::string::npos) << ss.str();
+}
+
+std::string commandLog() {
+  std::ifstream log("command.log");
+  std::stringstream ss;
+  ss << log.rdbuf();
+  return ss.str();
+}
+
+TEST(CfdCommand, WarnsOfLeastSquaresAtSecondOrderOnTetrahedra) {
+  // Tetrahedral mesh: a warning with least squares at second order, none with Green-Gauss or at
+  // first order; the prism wedge mesh of the first test gets none with least squares.
+  const std::string tets = test::meshFromGeo("closed_body", {{"s", 2.0}}, "cmdwarn");
+  const std::string warning = "warning: second order with least-squares gradients";
+  for (const auto& [extra, warned] : std::vector<std::pair<std::string, bool>>{
+           {"", true}, {"gradient = green_gauss\n", false}, {"order = 1\n", false}}) {
+    std::ofstream("cmd_warn.cfg") << "mesh = " << tets << "\n" << extra
+                                  << "mach = 3\nmax_iterations = 2\nwrite_vtk = false\n"
+                                     "bc.wall = farfield\noutput = cmd_warn\n";
+    ASSERT_EQ(run("cmd_warn.cfg"), 0) << commandLog();
+    EXPECT_EQ(commandLog().find(warning) != std::string::npos, warned) << extra << commandLog();
+  }
+  const std::string prisms = test::meshFromGeo("wedge", {{"h", 0.04}}, "cmdwarn");
+  std::ofstream("cmd_warn.cfg") << "mesh = " << prisms
+                                << "\nmach = 3\nmax_iterations = 2\nwrite_vtk = false\n"
+                                   "output = cmd_warn\n";
+  ASSERT_EQ(run("cmd_warn.cfg"), 0) << commandLog();
+  EXPECT_EQ(commandLog().find(warning), std::string::npos) << commandLog();
 }
 
 TEST(CfdCommand, RefusesUnknownKeys) {

@@ -1,5 +1,6 @@
 #include "ff/cfd/case_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -85,6 +86,21 @@ MeshOptions meshOptions(const CaseSetup& setup) {
   return o;
 }
 
+namespace {
+// Second order with least-squares gradients on tetrahedra: said before the run, not refused (the
+// limiter can hold the growth at a few per cent, and a user may want to see it).
+void warnAboutTheGradient(const SpatialOptions& spatial, const Mesh& mesh, std::ostream& log) {
+  if (spatial.order < 2 || spatial.gradient != GradientMethod::LeastSquares) return;
+  const auto tets = std::count(mesh.cellType.begin(), mesh.cellType.end(), CellType::Tet);
+  if (2 * tets <= mesh.numCells()) return;
+  log << "warning: second order with least-squares gradients on a mostly tetrahedral mesh (" << tets
+      << " of " << mesh.numCells()
+      << " cells): the face-neighbour least-squares MUSCL scheme is unstable on tetrahedra (a "
+         "perturbed uniform stream grows; fmu_flow/cfd/README.md, Benchmark); set gradient = "
+         "green_gauss\n";
+}
+}  // namespace
+
 CaseResult runCase(const CaseSetup& setup, std::ostream& log) {
   const Mesh mesh = Mesh::read(setup.mesh.string(), meshOptions(setup));
   ThreadPool pool(setup.threads);
@@ -98,6 +114,7 @@ CaseResult runCase(const CaseSetup& s, const Mesh& mesh, ThreadPool& pool, std::
   BoundaryConditions bc(mesh, s.gas, inf);
   Solver solver(mesh, s.gas, bc, s.spatial, s.solver, pool);
   solver.initialise(inf);
+  warnAboutTheGradient(s.spatial, mesh, log);
 
   std::ofstream hist(s.output + "_history.csv");
   if (!hist) throw std::runtime_error("cannot write " + s.output + "_history.csv");
