@@ -82,7 +82,8 @@ TEST(CfdCommand, WarnsOfLeastSquaresAtSecondOrderOnTetrahedra) {
   const std::string warning = "warning: second order with least-squares gradients";
   for (const auto& [extra, warned] : std::vector<std::pair<std::string, bool>>{
            {"", true}, {"gradient = green_gauss\n", false}, {"order = 1\n", false}}) {
-    std::ofstream("cmd_warn.cfg") << "mesh = " << tets << "\n" << extra
+    std::ofstream("cmd_warn.cfg") << "mesh = " << tets << "\n"
+                                  << extra
                                   << "mach = 3\nmax_iterations = 2\nwrite_vtk = false\n"
                                      "bc.wall = farfield\noutput = cmd_warn\n";
     ASSERT_EQ(run("cmd_warn.cfg"), 0) << commandLog();

@@ -97,7 +97,8 @@ TEST(CfdThreadPool, SeveralPoolsInOneProcess) {
     for (int u = 0; u < 3; ++u)
       users.emplace_back([&, u] {
         ThreadPool pool(2);
-        for (int k = 0; k < 300; ++k) got[static_cast<std::size_t>(u)] = chunkedHarmonicSum(pool, n);
+        for (int k = 0; k < 300; ++k)
+          got[static_cast<std::size_t>(u)] = chunkedHarmonicSum(pool, n);
       });
   }
   for (double g : got) EXPECT_EQ(g, expected);
@@ -118,7 +119,8 @@ TEST(CfdThreadPool, AThreadThatIsDoneTakesOverTheOthersChunks) {
   });
   for (int i = 0; i < n; ++i) ASSERT_EQ(visits[static_cast<std::size_t>(i)], 1) << i;
   int takenOver = 0;
-  for (int k = 1; k < chunks / 2; ++k) takenOver += doneBy[static_cast<std::size_t>(k)] != doneBy[0];
+  for (int k = 1; k < chunks / 2; ++k)
+    takenOver += doneBy[static_cast<std::size_t>(k)] != doneBy[0];
   EXPECT_GT(takenOver, 0) << "no chunk of the slow share was taken over";
   EXPECT_EQ(doneBy[static_cast<std::size_t>(chunks / 2 - 1)] != doneBy[0], true)
       << "the slow share's last chunk should go to the helper first";

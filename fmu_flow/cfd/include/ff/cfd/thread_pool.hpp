@@ -27,7 +27,9 @@ class ThreadPool {
   void run(const std::function<void(int)>& task);
 
   /// Number of chunks parallelFor splits [0, n) into; depends on n only, not on the thread count.
-  [[nodiscard]] static int chunks(int n) { return n <= 0 ? 0 : (n + chunkSize(n) - 1) / chunkSize(n); }
+  [[nodiscard]] static int chunks(int n) {
+    return n <= 0 ? 0 : (n + chunkSize(n) - 1) / chunkSize(n);
+  }
 
   /// Splits [0, n) into chunks(n) contiguous chunks; body(begin, end, chunk). Thread t first works
   /// through its own share of the chunks, front to back, so that every loop gives a cell to the
@@ -63,9 +65,7 @@ class ThreadPool {
   // (front) and a helper (back) never take the same chunk.
   struct alignas(64) Share {
     std::atomic<std::uint64_t> range{0};
-    void reset(int front, int back) {
-      range.store(pack(front, back), std::memory_order_relaxed);
-    }
+    void reset(int front, int back) { range.store(pack(front, back), std::memory_order_relaxed); }
     int takeFront() { return take(true); }
     int takeBack() { return take(false); }
 
@@ -81,7 +81,8 @@ class ThreadPool {
         const int back = static_cast<int>(v & 0xffffffffu);
         if (front >= back) return -1;
         const std::uint64_t next = fromFront ? pack(front + 1, back) : pack(front, back - 1);
-        if (range.compare_exchange_weak(v, next, std::memory_order_relaxed)) return fromFront ? front : back - 1;
+        if (range.compare_exchange_weak(v, next, std::memory_order_relaxed))
+          return fromFront ? front : back - 1;
       }
     }
   };
