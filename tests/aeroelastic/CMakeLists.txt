@@ -20,6 +20,7 @@ endif()
 if(TARGET flexible_missile_flexible_ssp AND TARGET flexflight)
   ff_add_gtest(aeroelastic_flexible_missile
     SOURCES test_flexible_missile.cpp
+    LIBRARIES ff_test_support
     LABELS validation TIMEOUT 120
     ENVIRONMENT "FF_FLEXFLIGHT=$<TARGET_FILE:flexflight>"
                 "FF_SSP_RIGID=$<TARGET_PROPERTY:flexible_missile_rigid_ssp,FF_SSP_FILE>"
@@ -43,6 +44,7 @@ if(TARGET flexible_missile_flexible_ssp AND TARGET flexflight AND EXISTS ${missi
   add_custom_target(aeroelastic_missile_coarse_mesh DEPENDS ${missile_coarse})
   ff_add_gtest(aeroelastic_flexible_missile_cfd
     SOURCES test_flexible_missile_cfd.cpp
+    LIBRARIES ff_test_support
     LABELS integration TIMEOUT 120
     ENVIRONMENT "FF_FLEXFLIGHT=$<TARGET_FILE:flexflight>"
                 "FF_SSP_FLEXIBLE=$<TARGET_PROPERTY:flexible_missile_flexible_ssp,FF_SSP_FILE>"

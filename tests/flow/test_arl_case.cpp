@@ -5,6 +5,7 @@
 // McCoy's linear theory with the shipped coefficients at the mean flight
 // condition (the run has gravity and Mach-dependent coefficients, so the
 // tolerances are wider than the clean linear-theory test's).
+#include "csv_columns.hpp"
 #include "fmu_testing.hpp"
 
 #include <flexflight/aero/coefficient_table.hpp>
@@ -37,23 +38,6 @@ std::string env(const char* name) {
   return v;
 }
 
-std::map<std::string, std::vector<double>> read_csv(const std::string& file) {
-  std::ifstream in(file);
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    for (const auto& n : names) {
-      std::getline(ss, cell, ',');
-      cols[n].push_back(std::stod(cell));
-    }
-  }
-  return cols;
-}
-
 struct ArlRun {
   std::map<std::string, std::vector<double>> c;
   double wall = 0.0;
@@ -78,7 +62,7 @@ const ArlRun& run() {
     const int rc = std::system(cmd.c_str());
     out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (rc != 0) throw std::runtime_error(cmd + " failed (see arl_finner_test.log)");
-    out.c = read_csv(csv);
+    out.c = ff::testing::read_csv_columns(csv);
     return out;
   }();
   return r;

@@ -3,3 +3,8 @@ add_library(ff_fmu_testing STATIC fmu_testing.cpp)
 target_include_directories(ff_fmu_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ff_fmu_testing PUBLIC ff_fmu_import)
 ff_target_warnings(ff_fmu_testing)
+
+# Header-only helpers without FMU dependencies (csv_columns.hpp).
+add_library(ff_test_support INTERFACE)
+target_include_directories(ff_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ff_fmu_testing PUBLIC ff_test_support)
