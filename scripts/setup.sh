@@ -9,6 +9,7 @@
 #   scripts/setup.sh long       the long validation runs (CTest label "long")
 #   scripts/setup.sh bench      the benchmarks (bench/*/bench_*), minutes
 #   scripts/setup.sh cfd-bench  the CFD benchmark against OpenFOAM's rhoCentralFoam, up to an hour
+#   scripts/setup.sh lint       clang-format and clang-tidy (house style, CONTRIBUTING.md) on the whole tree
 #
 # Environment: FF_BUILD_DIR (default: build/ in the project), FF_JOBS (default: nproc).
 set -euo pipefail
@@ -26,6 +27,8 @@ packages=(
 
 # Only the CFD benchmark needs these (it runs OpenFOAM's rhoCentralFoam).
 bench_packages=(openfoam)
+# Only the style check needs these.
+lint_packages=(clang-format clang-tidy)
 
 install_missing() {
   local missing=()
@@ -52,6 +55,7 @@ configure_and_build() {
 
 install_missing "${packages[@]}"
 if [ "$job" = cfd-bench ]; then install_missing "${bench_packages[@]}"; fi
+if [ "$job" = lint ]; then install_missing "${lint_packages[@]}"; fi
 configure_and_build
 
 case "$job" in
@@ -82,8 +86,11 @@ case "$job" in
   cfd-bench)
     cmake --build "$build" --target cfd_benchmark
     ;;
+  lint)
+    bash "$root/scripts/lint.sh" "$build" "$jobs"
+    ;;
   *)
-    echo "usage: $0 run|test|build|long|bench|cfd-bench" >&2
+    echo "usage: $0 run|test|build|long|bench|cfd-bench|lint" >&2
     exit 2
     ;;
 esac

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "ff/cfd/case_runner.hpp"
+#include <flexflight/cfd/case_runner.hpp>
 
 namespace {
 using namespace ff::cfd;
@@ -58,37 +58,37 @@ int main(int argc, char** argv) {
     return 1;
   }
   try {
-    Config config = Config::fromFile(argv[1]);
+    Config config = Config::from_file(argv[1]);
     const int n1 = std::stoi(argv[2]), n2 = std::stoi(argv[3]);
     const int nm = (n1 + n2) / 2;
     // hold_xmin / hold_xmax (not case keys): cells with centroid x in [hold_xmin, hold_xmax]
     // reconstruct first order throughout (to see whether a region's noise is its own).
     // seed (not a case key): relative density perturbation, a smooth pattern, added to the free
     // stream initial state (with bc.wall = farfield the exact solution is the free stream).
-    double holdMin = 1e30, holdMax = -1e30, seed = 0.0;
+    double hold_min = 1e30, hold_max = -1e30, seed = 0.0;
     for (int k = 4; k < argc; ++k) {
       const std::string kv = argv[k];
       const auto eq = kv.find('=');
       if (eq == std::string::npos) throw std::runtime_error("need key=value: " + kv);
       const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
       if (key == "hold_xmin")
-        holdMin = std::stod(value);
+        hold_min = std::stod(value);
       else if (key == "hold_xmax")
-        holdMax = std::stod(value);
+        hold_max = std::stod(value);
       else if (key == "seed")
         seed = std::stod(value);
       else
         config.set(key, value);
     }
     config.set("max_iterations", std::to_string(n2));
-    CaseSetup s = readCaseSetup(config);
-    s.solver.residualDrop = 99.0;  // run to n2
-    const Mesh mesh = Mesh::read(s.mesh.string(), meshOptions(s));
+    CaseSetup s = read_case_setup(config);
+    s.solver.residual_drop = 99.0;  // run to n2
+    const Mesh mesh = Mesh::read(s.mesh.string(), mesh_options(s));
     ThreadPool pool(s.threads);
     const double deg = std::numbers::pi / 180.0;
-    const Vec5 inf = freestreamPrimitive(s.gas, s.mach, s.alphaDeg * deg, s.betaDeg * deg,
-                                         s.pressure, s.temperature);
-    const double qInf = 0.5 * inf[0] * inf.segment<3>(1).squaredNorm();
+    const Vec5 inf = freestream_primitive(s.gas, s.mach, s.alpha_deg * deg, s.beta_deg * deg,
+                                          s.pressure, s.temperature);
+    const double q_inf = 0.5 * inf[0] * inf.segment<3>(1).squaredNorm();
     BoundaryConditions bc(mesh, s.gas, inf);
     Solver solver(mesh, s.gas, bc, s.spatial, s.solver, pool);
     solver.initialise([&](const Vec3& x) {
@@ -97,20 +97,20 @@ int main(int argc, char** argv) {
                         std::sin(1.7 * x.z() + 0.2);
       return w;
     });
-    for (int c = 0; c < mesh.numCells(); ++c)
-      if (mesh.centroid[c].x() >= holdMin && mesh.centroid[c].x() <= holdMax)
-        solver.spatial().holdFirstOrder(c, std::numeric_limits<int>::max());
-    const int ni = mesh.numInteriorFaces();
+    for (int c = 0; c < mesh.num_cells(); ++c)
+      if (mesh.centroid[c].x() >= hold_min && mesh.centroid[c].x() <= hold_max)
+        solver.spatial().hold_first_order(c, std::numeric_limits<int>::max());
+    const int ni = mesh.num_interior_faces();
     // Wall regions: nose tip (x < 1), rest of the nose, cylinder, last caliber of the
     // cylinder, base (normals +-x at x = 10).
     constexpr int kRegions = 5;
-    const char* regionName[kRegions] = {"nose<1", "nose1-3", "cyl3-9", "cyl9-10", "base"};
-    std::vector<int> region(static_cast<std::size_t>(mesh.numBoundaryFaces()), -1);
+    const char* region_name[kRegions] = {"nose<1", "nose1-3", "cyl3-9", "cyl9-10", "base"};
+    std::vector<int> region(static_cast<std::size_t>(mesh.num_boundary_faces()), -1);
     for (const Patch& p : mesh.patches) {
       if (p.type != BcType::SlipWall) continue;
-      for (int f = p.firstFace; f < p.firstFace + p.numFaces; ++f) {
-        const Vec3& c = mesh.faceCentroid[f];
-        region[f - ni] = std::abs(mesh.faceNormal[f].x()) > 0.9 && c.x() > 9.99
+      for (int f = p.first_face; f < p.first_face + p.num_faces; ++f) {
+        const Vec3& c = mesh.face_centroid[f];
+        region[f - ni] = std::abs(mesh.face_normal[f].x()) > 0.9 && c.x() > 9.99
                              ? 4
                              : (c.x() < 1.0 ? 0 : (c.x() < 3.0 ? 1 : (c.x() < 9.0 ? 2 : 3)));
       }
@@ -121,23 +121,23 @@ int main(int argc, char** argv) {
     auto monitor = [&](const IterationRecord& r) {
       if (r.iteration == n1) w1 = solver.primitive();
       if (r.iteration == nm) wm = solver.primitive();
-      held = r.firstOrderCells;
+      held = r.first_order_cells;
       if (r.iteration % 100 == 0)
         std::fprintf(stderr, "iteration %d  orders %.2f  first-order cells %d\n", r.iteration,
-                     -std::log10(r.relative), r.firstOrderCells);
+                     -std::log10(r.relative), r.first_order_cells);
       if (r.iteration < n1) return;
       std::array<Vec3, kRegions> f{}, m{};
       for (auto& v : f) v.setZero();
       for (auto& v : m) v.setZero();
-      const auto& pb = solver.spatial().boundaryPressure();
-      for (int b = 0; b < mesh.numBoundaryFaces(); ++b) {
+      const auto& pb = solver.spatial().boundary_pressure();
+      for (int b = 0; b < mesh.num_boundary_faces(); ++b) {
         if (region[b] < 0) continue;
         const int face = ni + b;
-        const Vec3 df = (pb[b] - inf[4]) * mesh.faceArea[face] * mesh.faceNormal[face];
+        const Vec3 df = (pb[b] - inf[4]) * mesh.face_area[face] * mesh.face_normal[face];
         f[region[b]] += df;
-        m[region[b]] += (mesh.faceCentroid[face] - s.reference.momentCenter).cross(df);
+        m[region[b]] += (mesh.face_centroid[face] - s.reference.moment_center).cross(df);
       }
-      const double qs = qInf * s.reference.area;
+      const double qs = q_inf * s.reference.area;
       for (int g = 0; g < kRegions; ++g) {
         forces[g][0].add(f[g].x() / qs);
         forces[g][1].add(f[g].y() / qs);
@@ -145,10 +145,10 @@ int main(int argc, char** argv) {
         forces[g][3].add(m[g].y() / (qs * s.reference.length));
       }
     };
-    const SteadyResult res = solver.runSteady(monitor);
+    const SteadyResult res = solver.run_steady(monitor);
     const StateField w2 = solver.primitive();
     std::printf("%d iterations, %.2f orders, %d cells held first order at the end\n",
-                res.iterations, res.ordersDropped, held);
+                res.iterations, res.orders_dropped, held);
     std::printf(
         "\nwall loads over iterations %d..%d (coefficients, moment about the case's "
         "moment_center)\n%-9s %-3s %11s %10s %11s %11s\n",
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     for (int g = 0; g < kRegions; ++g)
       for (int k = 0; k < 4; ++k) {
         const auto& v = forces[g][k].v;
-        std::printf("%-9s %-3s %11.5f %10.5f %11.5f %11.5f\n", regionName[g], comp[k],
+        std::printf("%-9s %-3s %11.5f %10.5f %11.5f %11.5f\n", region_name[g], comp[k],
                     forces[g][k].mean(), forces[g][k].std(), *std::min_element(v.begin(), v.end()),
                     *std::max_element(v.begin(), v.end()));
       }
@@ -168,8 +168,8 @@ int main(int argc, char** argv) {
     std::vector<double> sum2(nx * nr, 0), dmax(nx * nr, 0), res2(nx * nr, 0), c12(nx * nr, 0),
         s1(nx * nr, 0), s2(nx * nr, 0);
     std::vector<int> count(nx * nr, 0);
-    double resTotal = 0, changeTotal = 0;
-    const int nc = mesh.numCells();
+    double res_total = 0, change_total = 0;
+    const int nc = mesh.num_cells();
     std::vector<double> dp(static_cast<std::size_t>(nc));
     std::ofstream csv(s.output + "_change.csv");
     csv << "x,y,z,dp1,dp2,res_energy,p,mach\n";
@@ -188,10 +188,10 @@ int main(int argc, char** argv) {
       s1[k] += d1 * d1;
       s2[k] += d2 * d2;
       ++count[k];
-      resTotal += re * re;
-      changeTotal += d * d;
+      res_total += re * re;
+      change_total += d * d;
       csv << x.x() << ',' << x.y() << ',' << x.z() << ',' << d1 << ',' << d2 << ',' << re << ','
-          << w2[c][4] / inf[4] << ',' << w2[c].segment<3>(1).norm() / s.gas.soundSpeed(w2[c])
+          << w2[c][4] / inf[4] << ',' << w2[c].segment<3>(1).norm() / s.gas.sound_speed(w2[c])
           << '\n';
     }
     std::printf(
@@ -207,8 +207,8 @@ int main(int argc, char** argv) {
         if (count[k] == 0) continue;
         std::printf("[%5.1f,%5.1f) [%3.1f,%3.1f) %7d %7.2f %9.2e %9.2e %6.2f %7.2f\n", kXEdges[i],
                     kXEdges[i + 1], kREdges[j], kREdges[j + 1], count[k],
-                    100 * sum2[k] / changeTotal, std::sqrt(sum2[k] / count[k]), dmax[k],
-                    c12[k] / std::sqrt(std::max(s1[k] * s2[k], 1e-300)), 100 * res2[k] / resTotal);
+                    100 * sum2[k] / change_total, std::sqrt(sum2[k] / count[k]), dmax[k],
+                    c12[k] / std::sqrt(std::max(s1[k] * s2[k], 1e-300)), 100 * res2[k] / res_total);
       }
     std::vector<int> order(static_cast<std::size_t>(nc));
     for (int c = 0; c < nc; ++c) order[c] = c;
@@ -218,10 +218,10 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 15; ++k) {
       const int c = order[k];
       const Vec3& x = mesh.centroid[c];
-      const double mach = w2[c].segment<3>(1).norm() / s.gas.soundSpeed(w2[c]);
+      const double mach = w2[c].segment<3>(1).norm() / s.gas.sound_speed(w2[c]);
       std::printf("%9.2e  (%7.3f %7.3f %7.3f)  p %8.4f  M %6.3f  element %lld\n", dp[c], x.x(),
                   x.y(), x.z(), w2[c][4] / inf[4], mach,
-                  static_cast<long long>(mesh.elementTag[c]));
+                  static_cast<long long>(mesh.element_tag[c]));
     }
   } catch (const std::exception& e) {
     std::cerr << "cfd_flow_change: " << e.what() << '\n';

@@ -1,7 +1,7 @@
 // IDW mesh deformation on a ~100k-node slender-body mesh: tree (block interaction lists, dipole
 // or quadrupole expansions) against the direct sum in the same process, wall and CPU time of one
 // deformation each, and the tree's largest node difference. Usage: bench_motion [s] (gmsh size
-// scale, default 0.37); FF_BENCH_TUNE="leafSize blockSize" overrides the two sizes.
+// scale, default 0.37); FF_BENCH_TUNE="leaf_size block_size" overrides the two sizes.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -10,7 +10,7 @@
 #include <string>
 #include <utility>
 
-#include "ff/motion/elastic_deformer.hpp"
+#include <flexflight/motion/elastic_deformer.hpp>
 
 namespace {
 
@@ -25,7 +25,7 @@ ff::motion::SurfaceMotion bending(const ff::cfd::Mesh& m, const std::vector<int>
     s.displacement.push_back(Vec3(0.0, 0.0, amp * (u * u - 1.0 / 3.0)) + rot.cross(arm));
     s.rotation.push_back(rot);
     s.velocity.push_back(s.displacement.back());
-    s.angularVelocity.push_back(rot);
+    s.angular_velocity.push_back(rot);
   }
   return s;
 }
@@ -49,32 +49,32 @@ int main(int argc, char** argv) {
     }
   }
   const ff::cfd::Mesh mesh = ff::cfd::Mesh::read(msh);
-  std::printf("mesh: %zu nodes, %d cells\n", mesh.nodes.size(), mesh.numCells());
-  const char* tune = std::getenv("FF_BENCH_TUNE");  // "leafSize blockSize" (tuning)
+  std::printf("mesh: %zu nodes, %d cells\n", mesh.nodes.size(), mesh.num_cells());
+  const char* tune = std::getenv("FF_BENCH_TUNE");  // "leaf_size block_size" (tuning)
   const std::pair<int, double> cases[] = {{1, 0.3}, {1, 0.2}, {1, 0.1}, {2, 0.5}, {2, 0.4}};
   for (const auto& [order, theta] : cases) {
     ff::motion::DeformerOptions options;
     options.idw.theta = theta;
     options.idw.order = order;
-    if (tune) std::sscanf(tune, "%d %d", &options.idw.leafSize, &options.idw.blockSize);
-    options.checkValidity = false;
+    if (tune) std::sscanf(tune, "%d %d", &options.idw.leaf_size, &options.idw.block_size);
+    options.check_validity = false;
     ff::motion::ElasticDeformer d(mesh, ff::motion::BodyPlacement{}, nullptr, options);
-    const auto wall = bending(mesh, d.wallNodes());
+    const auto wall = bending(mesh, d.wall_nodes());
     auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     const std::vector<Vec3> tree = d.deform(wall).nodes;
-    const double tTree = seconds(t0);
-    const double cpuTree = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    const double t_tree = seconds(t0);
+    const double cpu_tree = double(std::clock() - c0) / CLOCKS_PER_SEC;
     static std::vector<Vec3> direct;
-    static double tDirect = 0.0;
+    static double t_direct = 0.0;
     if (direct.empty()) {
-      d.setDirect(true);
+      d.set_direct(true);
       t0 = std::chrono::steady_clock::now();
       const std::clock_t c1 = std::clock();
       direct = d.deform(wall).nodes;
-      tDirect = seconds(t0);
+      t_direct = seconds(t0);
       std::printf("sources %zu (wall %zu), direct sum: %.3f s (cpu %.3f s)\n",
-                  d.idw().tree().order().size(), d.wallNodes().size(), tDirect,
+                  d.idw().tree().order().size(), d.wall_nodes().size(), t_direct,
                   double(std::clock() - c1) / CLOCKS_PER_SEC);
     }
     double err = 0.0, smax = 0.0;
@@ -86,11 +86,11 @@ int main(int argc, char** argv) {
         "order %d, theta %.2f: tree %.3f s (cpu %.3f s), speed-up %.1f, max difference %.3g m = "
         "%.3g of "
         "max displacement\n",
-        order, theta, tTree, cpuTree, tDirect / tTree, err, err / smax);
+        order, theta, t_tree, cpu_tree, t_direct / t_tree, err, err / smax);
   }
   ff::motion::ElasticDeformer d(mesh, ff::motion::BodyPlacement{}, nullptr);
   const auto t0 = std::chrono::steady_clock::now();
-  d.deform(bending(mesh, d.wallNodes()));
+  d.deform(bending(mesh, d.wall_nodes()));
   std::printf("default (theta 0.2) with the validity check: %.3f s\n", seconds(t0));
   return 0;
 }

@@ -2,10 +2,10 @@
 
 #include <stdexcept>
 
-#include "ff/cfd/ale.hpp"
-#include "ff/cfd/state_io.hpp"
-#include "ff/cfd/vtk_writer.hpp"
-#include "ff/motion/modal_surface.hpp"
+#include <flexflight/cfd/ale.hpp>
+#include <flexflight/cfd/state_io.hpp>
+#include <flexflight/cfd/vtk_writer.hpp>
+#include <flexflight/motion/modal_surface.hpp>
 
 namespace ff::flow {
 
@@ -34,7 +34,7 @@ cfd::SpatialOptions spatial_options(const CfdSettings& s, const cfd::Mesh& mesh)
   o.order = s.order;
   double length = 0.0;
   for (const cfd::Vec3& x : mesh.nodes) length = std::max(length, x.norm());
-  o.refLength = length > 0 ? length : 1.0;
+  o.ref_length = length > 0 ? length : 1.0;
   return o;
 }
 
@@ -44,11 +44,11 @@ cfd::SolverOptions solver_options(const CfdSettings& s) {
   if (s.steady_iterations < 0) throw std::invalid_argument("cfd_steady_iterations must be >= 0");
   cfd::SolverOptions o;
   o.cfl = s.cfl;
-  o.cflStart = std::min(5.0, s.cfl);
-  o.innerIterations = s.inner_iterations;
-  o.innerDrop = s.inner_drop;
-  o.maxIterations = s.steady_iterations;
-  o.residualDrop = s.steady_drop;
+  o.cfl_start = std::min(5.0, s.cfl);
+  o.inner_iterations = s.inner_iterations;
+  o.inner_drop = s.inner_drop;
+  o.max_iterations = s.steady_iterations;
+  o.residual_drop = s.steady_drop;
   return o;
 }
 
@@ -67,7 +67,7 @@ CfdFlow::CfdFlow(const std::filesystem::path& mesh_file, double x_cg, const CfdS
       n_modes_(n_modes) {
   if (settings.threads < 1) throw std::invalid_argument("cfd_threads must be >= 1");
   surface_ = std::make_unique<cfd::SurfaceLoads>(reference_);
-  if (surface_->wallFaces().empty())
+  if (surface_->wall_faces().empty())
     throw std::invalid_argument("mesh_file " + mesh_file.string() + " has no wall patch");
   if (n_modes_ > 0) {
     if (modal == nullptr) throw std::invalid_argument("n_modes > 0 needs modal data");
@@ -75,16 +75,16 @@ CfdFlow::CfdFlow(const std::filesystem::path& mesh_file, double x_cg, const CfdS
     deformer_ = std::make_unique<motion::ElasticDeformer>(reference_, placement_, &modal_);
     // Phi_i per wall face: the modal surface at the wall nodes, averaged over each face.
     std::vector<cfd::Vec3> points;
-    for (int node : surface_->wallNodes())
-      points.push_back(placement_.bodyFromMesh *
-                       (reference_.nodes[static_cast<std::size_t>(node)] - placement_.noseMesh));
+    for (int node : surface_->wall_nodes())
+      points.push_back(placement_.body_from_mesh *
+                       (reference_.nodes[static_cast<std::size_t>(node)] - placement_.nose_mesh));
     const motion::ModalSurface ms(modal_, points);
     motion::SurfaceMotion m;
     for (int i = 0; i < n_modes_; ++i) {
       Eigen::VectorXd q = Eigen::VectorXd::Zero(n_modes_);
       q[i] = 1.0;
       ms.evaluate(q, Eigen::VectorXd::Zero(n_modes_), m);
-      shapes_.push_back(surface_->faceMeans(reference_, m.displacement));
+      shapes_.push_back(surface_->face_means(reference_, m.displacement));
     }
   }
   const cfd::Vec5 still = (cfd::Vec5() << 1.0, 0.0, 0.0, 0.0, 1e5).finished();
@@ -103,7 +103,7 @@ void CfdFlow::place(const CfdInputs& in, std::vector<cfd::Vec3>& nodes,
     if (in.q.size() < n_modes_ || in.qdot.size() < n_modes_)
       throw std::invalid_argument("modal.q and modal.qdot need n_modes entries");
     const motion::DeformedMesh& d =
-        deformer_->deformModal(in.q.head(n_modes_), in.qdot.head(n_modes_));
+        deformer_->deform_modal(in.q.head(n_modes_), in.qdot.head(n_modes_));
     rigid_.place(pose, d.nodes, &d.velocity, nodes, velocities);
   } else {
     rigid_.place(pose, reference_.nodes, nullptr, nodes, velocities);
@@ -123,18 +123,18 @@ const CfdLoads& CfdFlow::steady(const CfdInputs& in) {
     throw std::logic_error("CfdFlow::steady: only before the first physical step");
   std::vector<cfd::Vec3> nodes, velocities;
   place(in, nodes, velocities);
-  cfd::updateMeshGeometry(mesh_, nodes);
-  solver_->spatial().updateGeometry();
+  cfd::update_mesh_geometry(mesh_, nodes);
+  solver_->spatial().update_geometry();
   const cfd::Vec5 w = freestream(in);
-  bc_->setFreestream(w);
+  bc_->set_freestream(w);
   if (!solved_) solver_->initialise(w);
   solved_ = true;
   if (settings_.steady_iterations > 0) {
-    const cfd::SteadyResult r = solver_->runSteady();
+    const cfd::SteadyResult r = solver_->run_steady();
     loads_.inner_iterations = r.iterations;
-    loads_.residual_drop = r.ordersDropped;
+    loads_.residual_drop = r.orders_dropped;
   }
-  solver_->spatial().freezeLimiter(false);
+  solver_->spatial().freeze_limiter(false);
   compute_loads(in);
   return loads_;
 }
@@ -144,10 +144,10 @@ const CfdLoads& CfdFlow::step(const CfdInputs& end, double dt) {
   std::vector<cfd::Vec3> nodes, velocities;
   place(end, nodes, velocities);
   const cfd::Vec5 w = freestream(end);
-  bc_->setFreestream(w);
+  bc_->set_freestream(w);
   if (!solved_) solver_->initialise(w);
   solved_ = true;
-  solver_->setNodePositions(std::move(nodes), std::move(velocities));
+  solver_->set_node_positions(std::move(nodes), std::move(velocities));
   loads_.inner_iterations = solver_->advance(dt);
   loads_.residual_drop = 0.0;
   compute_loads(end);
@@ -156,30 +156,30 @@ const CfdLoads& CfdFlow::step(const CfdInputs& end, double dt) {
 
 void CfdFlow::compute_loads(const CfdInputs& in) {
   cfd::BodyAxes axes;
-  axes.bodyFromMesh = motion::bodyToInertial(in.quat).transpose();
-  axes.cgMesh = cfd::Vec3::Zero();
-  const cfd::SurfaceLoadResult r =
-      surface_->integrate(mesh_, solver_->spatial().boundaryPressure(), in.pressure, axes, shapes_);
-  loads_.F_B = r.forceBody;
-  loads_.M_B = r.momentBody;
+  axes.body_from_mesh = motion::body_to_inertial(in.quat).transpose();
+  axes.cg_mesh = cfd::Vec3::Zero();
+  const cfd::SurfaceLoadResult r = surface_->integrate(
+      mesh_, solver_->spatial().boundary_pressure(), in.pressure, axes, shapes_);
+  loads_.F_B = r.force_body;
+  loads_.M_B = r.moment_body;
   loads_.Q = r.generalised;
 }
 
 void CfdFlow::write_vtk(const std::string& prefix, double p_inf, double q_inf) const {
-  cfd::writeVolumeVtu(prefix + ".vtu", mesh_, gas_, solver_->primitive());
-  cfd::writeSurfaceVtp(prefix + "_surface.vtp", mesh_, solver_->spatial().boundaryPressure(), p_inf,
-                       q_inf);
+  cfd::write_volume_vtu(prefix + ".vtu", mesh_, gas_, solver_->primitive());
+  cfd::write_surface_vtp(prefix + "_surface.vtp", mesh_, solver_->spatial().boundary_pressure(),
+                         p_inf, q_inf);
 }
 
 void CfdFlow::save(std::vector<char>& bytes) const {
   std::vector<char> solver;
-  solver_->saveState(solver);
+  solver_->save_state(solver);
   cfd::StateWriter out;
-  out.putVector(solver);
+  out.put_vector(solver);
   out.put(bc_->freestream());
   out.put(loads_.F_B);
   out.put(loads_.M_B);
-  out.putVector(std::vector<double>(loads_.Q.data(), loads_.Q.data() + loads_.Q.size()));
+  out.put_vector(std::vector<double>(loads_.Q.data(), loads_.Q.data() + loads_.Q.size()));
   out.put(loads_.inner_iterations);
   out.put(loads_.residual_drop);
   out.put(solved_);
@@ -189,18 +189,18 @@ void CfdFlow::save(std::vector<char>& bytes) const {
 void CfdFlow::restore(const std::vector<char>& bytes) {
   cfd::StateReader in(bytes);
   std::vector<char> solver;
-  in.getVector(solver);
-  solver_->restoreState(solver);
-  bc_->setFreestream(in.get<cfd::Vec5>());
+  in.get_vector(solver);
+  solver_->restore_state(solver);
+  bc_->set_freestream(in.get<cfd::Vec5>());
   loads_.F_B = in.get<Eigen::Vector3d>();
   loads_.M_B = in.get<Eigen::Vector3d>();
   std::vector<double> q;
-  in.getVector(q);
+  in.get_vector(q);
   loads_.Q = Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size()));
   loads_.inner_iterations = in.get<int>();
   loads_.residual_drop = in.get<double>();
   solved_ = in.get<bool>();
-  if (!in.atEnd()) throw std::runtime_error("CFD FMU state: trailing bytes");
+  if (!in.at_end()) throw std::runtime_error("CFD FMU state: trailing bytes");
 }
 
 }  // namespace ff::flow

@@ -18,13 +18,13 @@
 #include <string>
 #include <vector>
 
-#include "ff/cfd/boundary.hpp"
-#include "ff/cfd/mesh.hpp"
-#include "ff/cfd/solver.hpp"
-#include "ff/cfd/surface_loads.hpp"
-#include "ff/cfd/thread_pool.hpp"
-#include "ff/motion/elastic_deformer.hpp"
-#include "ff/motion/rigid_motion.hpp"
+#include <flexflight/cfd/boundary.hpp>
+#include <flexflight/cfd/mesh.hpp>
+#include <flexflight/cfd/solver.hpp>
+#include <flexflight/cfd/surface_loads.hpp>
+#include <flexflight/cfd/thread_pool.hpp>
+#include <flexflight/motion/elastic_deformer.hpp>
+#include <flexflight/motion/rigid_motion.hpp>
 #include "flexflight/modal/modal_data.hpp"
 
 namespace ff::flow {
@@ -71,7 +71,7 @@ class CfdFlow {
   const CfdLoads& step(const CfdInputs& end, double dt);
   [[nodiscard]] const CfdLoads& loads() const { return loads_; }
 
-  [[nodiscard]] int cells() const { return mesh_.numCells(); }
+  [[nodiscard]] int cells() const { return mesh_.num_cells(); }
   void write_vtk(const std::string& prefix, double p_inf, double q_inf) const;
 
   void save(std::vector<char>& bytes) const;

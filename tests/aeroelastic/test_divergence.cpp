@@ -92,19 +92,19 @@ TEST(Divergence, ModalApproachMatchesTheClosedFormWithinOnePercent) {
 
   const double qbar0 = 1000.0;
   const auto lin = ff::aero::linearise(strip_forces(w, data, qbar0, 0.0), K.size());
-  const auto qD = ff::aero::divergence_dynamic_pressure(K, lin.A, qbar0);
-  ASSERT_TRUE(qD.has_value());
+  const auto q_d = ff::aero::divergence_dynamic_pressure(K, lin.A, qbar0);
+  ASSERT_TRUE(q_d.has_value());
   const double ref = w.divergence_reference();
-  RecordProperty("qD", std::to_string(*qD));
+  RecordProperty("qD", std::to_string(*q_d));
   RecordProperty("qD_reference", std::to_string(ref));
-  EXPECT_NEAR(*qD, ref, 0.01 * ref);
-  std::printf("qbar_D: modal (6 modes) %.6g Pa, closed form %.6g Pa, relative %.2e\n", *qD, ref,
-              *qD / ref - 1.0);
+  EXPECT_NEAR(*q_d, ref, 0.01 * ref);
+  std::printf("qbar_D: modal (6 modes) %.6g Pa, closed form %.6g Pa, relative %.2e\n", *q_d, ref,
+              *q_d / ref - 1.0);
   // One mode already gives it (the first mode is the divergence shape sin(pi s / 2 l)).
   const auto lin1 = ff::aero::linearise(strip_forces(w, data, qbar0, 0.0), 1);
-  const auto qD1 = ff::aero::divergence_dynamic_pressure(K.head(1), lin1.A, qbar0);
-  ASSERT_TRUE(qD1.has_value());
-  EXPECT_NEAR(*qD1, ref, 0.01 * ref);
+  const auto q_d1 = ff::aero::divergence_dynamic_pressure(K.head(1), lin1.A, qbar0);
+  ASSERT_TRUE(q_d1.has_value());
+  EXPECT_NEAR(*q_d1, ref, 0.01 * ref);
 }
 
 TEST(Divergence, TipTwistBelowDivergenceMatchesTheClosedForm) {

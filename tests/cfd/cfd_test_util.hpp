@@ -21,8 +21,9 @@ inline std::string env(const char* name) {
 }
 
 /// Runs gmsh on tests/cfd/geo/<geo>.geo with -setnumber parameters; returns the .msh path.
-inline std::string meshFromGeo(const std::string& geo, const std::map<std::string, double>& numbers,
-                               const std::string& tag, bool binary = false) {
+inline std::string mesh_from_geo(const std::string& geo,
+                                 const std::map<std::string, double>& numbers,
+                                 const std::string& tag, bool binary = false) {
   const std::string src = env("FF_SOURCE_DIR") + "/tests/cfd/geo/" + geo + ".geo";
   const std::string out = (std::filesystem::current_path() / (geo + "_" + tag + ".msh")).string();
   std::ostringstream cmd;
@@ -35,7 +36,7 @@ inline std::string meshFromGeo(const std::string& geo, const std::map<std::strin
 }
 
 /// Flow deflection of an oblique shock of angle beta at Mach m (theta-beta-M relation).
-inline double obliqueDeflection(double m, double beta, double g) {
+inline double oblique_deflection(double m, double beta, double g) {
   const double s = std::sin(beta);
   return std::atan(2.0 / std::tan(beta) * (m * m * s * s - 1.0) /
                    (m * m * (g + std::cos(2.0 * beta)) + 2.0));
@@ -43,12 +44,12 @@ inline double obliqueDeflection(double m, double beta, double g) {
 
 /// Weak-shock angle for deflection theta at Mach m, by bisection between the Mach angle and the
 /// angle of largest deflection.
-inline double weakShockAngle(double m, double theta, double g) {
+inline double weak_shock_angle(double m, double theta, double g) {
   double lo = std::asin(1.0 / m), hi = std::numbers::pi / 2;
   // Angle of largest deflection by golden-section search.
   for (int i = 0; i < 200; ++i) {
     const double a = lo + (hi - lo) * 0.382, b = lo + (hi - lo) * 0.618;
-    if (obliqueDeflection(m, a, g) < obliqueDeflection(m, b, g))
+    if (oblique_deflection(m, a, g) < oblique_deflection(m, b, g))
       lo = a;
     else
       hi = b;
@@ -58,35 +59,35 @@ inline double weakShockAngle(double m, double theta, double g) {
   hi = bmax;
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (obliqueDeflection(m, mid, g) < theta ? lo : hi) = mid;
+    (oblique_deflection(m, mid, g) < theta ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }
 
 /// Static pressure ratio across a shock with normal Mach number mn.
-inline double shockPressureRatio(double mn, double g) {
+inline double shock_pressure_ratio(double mn, double g) {
   return 1.0 + 2.0 * g / (g + 1.0) * (mn * mn - 1.0);
 }
 
 /// Mach number behind a shock with normal Mach mn1 (normal component) -> normal component.
-inline double shockNormalMachAfter(double mn1, double g) {
+inline double shock_normal_mach_after(double mn1, double g) {
   return std::sqrt((1.0 + 0.5 * (g - 1.0) * mn1 * mn1) / (g * mn1 * mn1 - 0.5 * (g - 1.0)));
 }
 
 struct ConeSolution {
-  double shockAngle = 0.0;     ///< rad
-  double surfacePressure = 0;  ///< p_cone / p_inf
-  double surfaceMach = 0;
+  double shock_angle = 0.0;     ///< rad
+  double surface_pressure = 0;  ///< p_cone / p_inf
+  double surface_mach = 0;
 };
 
-/// Taylor-Maccoll conical flow for cone half-angle thetaC at Mach m: integrates the ODE by RK4
+/// Taylor-Maccoll conical flow for cone half-angle theta_c at Mach m: integrates the ODE by RK4
 /// from the shock to the surface (V_theta = 0), shooting on the shock angle by bisection.
-inline ConeSolution taylorMaccoll(double m, double thetaC, double g) {
+inline ConeSolution taylor_maccoll(double m, double theta_c, double g) {
   // Cone angle reached from shock angle beta, and the surface radial velocity (V / V_max).
-  auto integrate = [&](double beta, double& vrSurface) {
+  auto integrate = [&](double beta, double& vr_surface) {
     const double mn1 = m * std::sin(beta);
-    const double mn2 = shockNormalMachAfter(mn1, g);
-    const double delta = obliqueDeflection(m, beta, g);
+    const double mn2 = shock_normal_mach_after(mn1, g);
+    const double delta = oblique_deflection(m, beta, g);
     const double m2 = mn2 / std::sin(beta - delta);
     const double v = 1.0 / std::sqrt(2.0 / ((g - 1.0) * m2 * m2) + 1.0);  // V / V_max
     double vr = v * std::cos(beta - delta);
@@ -105,38 +106,38 @@ inline ConeSolution taylorMaccoll(double m, double thetaC, double g) {
       const double k3r = vt + 0.5 * h * k2t,
                    k3t = rhs(th + 0.5 * h, vr + 0.5 * h * k2r, vt + 0.5 * h * k2t);
       const double k4r = vt + h * k3t, k4t = rhs(th + h, vr + h * k3r, vt + h * k3t);
-      const double vrN = vr + h / 6.0 * (k1r + 2 * k2r + 2 * k3r + k4r);
-      const double vtN = vt + h / 6.0 * (k1t + 2 * k2t + 2 * k3t + k4t);
-      if (vtN >= 0.0) {  // linear interpolation to V_theta = 0
-        const double f = vt / (vt - vtN);
-        vrSurface = vr + f * (vrN - vr);
+      const double vr_n = vr + h / 6.0 * (k1r + 2 * k2r + 2 * k3r + k4r);
+      const double vt_n = vt + h / 6.0 * (k1t + 2 * k2t + 2 * k3t + k4t);
+      if (vt_n >= 0.0) {  // linear interpolation to V_theta = 0
+        const double f = vt / (vt - vt_n);
+        vr_surface = vr + f * (vr_n - vr);
         return th + f * h;
       }
-      vr = vrN;
-      vt = vtN;
+      vr = vr_n;
+      vt = vt_n;
       th += h;
     }
-    vrSurface = vr;
+    vr_surface = vr;
     return th;
   };
   double lo = std::asin(1.0 / m) + 1e-6, hi = std::asin(1.0 / m) + 0.6;
   double vr = 0.0;
   for (int i = 0; i < 60; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (integrate(mid, vr) < thetaC ? lo : hi) = mid;
+    (integrate(mid, vr) < theta_c ? lo : hi) = mid;
   }
   ConeSolution s;
-  s.shockAngle = 0.5 * (lo + hi);
-  integrate(s.shockAngle, vr);
-  const double mn1 = m * std::sin(s.shockAngle);
-  const double mn2 = shockNormalMachAfter(mn1, g);
-  const double delta = obliqueDeflection(m, s.shockAngle, g);
-  const double m2 = mn2 / std::sin(s.shockAngle - delta);
-  const double p2 = shockPressureRatio(mn1, g);
+  s.shock_angle = 0.5 * (lo + hi);
+  integrate(s.shock_angle, vr);
+  const double mn1 = m * std::sin(s.shock_angle);
+  const double mn2 = shock_normal_mach_after(mn1, g);
+  const double delta = oblique_deflection(m, s.shock_angle, g);
+  const double m2 = mn2 / std::sin(s.shock_angle - delta);
+  const double p2 = shock_pressure_ratio(mn1, g);
   const double e = g / (g - 1.0);
   const double p02 = p2 * std::pow(1.0 + 0.5 * (g - 1.0) * m2 * m2, e);
-  s.surfaceMach = std::sqrt(2.0 / (g - 1.0) * vr * vr / (1.0 - vr * vr));
-  s.surfacePressure = p02 * std::pow(1.0 + 0.5 * (g - 1.0) * s.surfaceMach * s.surfaceMach, -e);
+  s.surface_mach = std::sqrt(2.0 / (g - 1.0) * vr * vr / (1.0 - vr * vr));
+  s.surface_pressure = p02 * std::pow(1.0 + 0.5 * (g - 1.0) * s.surface_mach * s.surface_mach, -e);
   return s;
 }
 

@@ -7,9 +7,9 @@
 #include <iostream>
 #include <numbers>
 
+#include <flexflight/cfd/solver.hpp>
+#include <flexflight/motion/rigid_motion.hpp>
 #include "cfd_test_util.hpp"
-#include "ff/cfd/solver.hpp"
-#include "ff/motion/rigid_motion.hpp"
 
 namespace ff::cfd {
 namespace {
@@ -18,7 +18,7 @@ constexpr double kPeriod = 0.004;  // s, of the motion
 constexpr double kDt = 2e-4;       // s, physical step
 
 // Reference nodes deformed smoothly (box [0,2]x[0,1]x[0,2]) and placed by a rigid pose at t.
-std::vector<Vec3> nodesAt(const std::vector<Vec3>& ref, double t) {
+std::vector<Vec3> nodes_at(const std::vector<Vec3>& ref, double t) {
   const double pi = std::numbers::pi;
   const double s = 2.0 * pi * t / kPeriod;
   std::vector<Vec3> deformed(ref.size());
@@ -29,7 +29,7 @@ std::vector<Vec3> nodesAt(const std::vector<Vec3>& ref, double t) {
         x + 0.06 * bump * Vec3(std::sin(s), 0.5 * std::sin(2.0 * s), 0.7 * std::cos(s) - 0.7);
   }
   motion::BodyPlacement placement;
-  placement.cgMesh = Vec3(1.0, 0.5, 1.0);
+  placement.cg_mesh = Vec3(1.0, 0.5, 1.0);
   const motion::RigidMotion rigid(placement);
   motion::RigidPose pose;
   pose.r_I = Vec3(1.0 + 0.3 * std::sin(s), 0.5 - 0.2 * (1.0 - std::cos(s)), 1.0 + 0.1 * s);
@@ -41,9 +41,9 @@ std::vector<Vec3> nodesAt(const std::vector<Vec3>& ref, double t) {
   return positions;
 }
 
-double maxDeviation(const Solver& s, const Gas& gas, const Vec5& inf) {
+double max_deviation(const Solver& s, const Gas& gas, const Vec5& inf) {
   double worst = 0.0;
-  const Vec5 u = gas.toConservative(inf);
+  const Vec5 u = gas.to_conservative(inf);
   for (const Vec5& x : s.state())
     worst =
         std::max(worst, ((x - u).cwiseQuotient(u.cwiseAbs().cwiseMax(u[0]))).cwiseAbs().maxCoeff());
@@ -51,53 +51,53 @@ double maxDeviation(const Solver& s, const Gas& gas, const Vec5& inf) {
 }
 
 // Largest deviation from the free stream over `steps` BDF2 steps of the moving hybrid mesh.
-double movingFreeStream(double mach, int order, GridFlux mode, int steps,
-                        double& smallestVolumeRatio) {
-  Mesh mesh = Mesh::read(test::meshFromGeo("hybrid", {{"h", 0.25}}, "ale"));
+double moving_free_stream(double mach, int order, GridFlux mode, int steps,
+                          double& smallest_volume_ratio) {
+  Mesh mesh = Mesh::read(test::mesh_from_geo("hybrid", {{"h", 0.25}}, "ale"));
   const std::vector<Vec3> ref = mesh.nodes;
   const std::vector<double> v0 = mesh.volume;
   Gas gas;
-  const Vec5 inf = freestreamPrimitive(gas, mach, 0.2, 0.1, 101325.0, 288.15);
+  const Vec5 inf = freestream_primitive(gas, mach, 0.2, 0.1, 101325.0, 288.15);
   BoundaryConditions bc(mesh, gas, inf);
   ThreadPool pool(2);
   SolverOptions so;
-  so.innerIterations = 15;
-  so.innerDrop = 100.0;  // every inner iteration
-  so.gridFlux = mode;
+  so.inner_iterations = 15;
+  so.inner_drop = 100.0;  // every inner iteration
+  so.grid_flux = mode;
   SpatialOptions sp;
   sp.order = order;
   Solver solver(mesh, gas, bc, sp, so, pool);
   solver.initialise(inf);
   double worst = 0.0;
-  smallestVolumeRatio = 1e300;
+  smallest_volume_ratio = 1e300;
   for (int n = 1; n <= steps; ++n) {
-    solver.setNodePositions(nodesAt(ref, n * kDt));
+    solver.set_node_positions(nodes_at(ref, n * kDt));
     solver.advance(kDt);
-    worst = std::max(worst, maxDeviation(solver, gas, inf));
-    for (int c = 0; c < mesh.numCells(); ++c)
-      smallestVolumeRatio = std::min(smallestVolumeRatio, mesh.volume[c] / v0[c]);
+    worst = std::max(worst, max_deviation(solver, gas, inf));
+    for (int c = 0; c < mesh.num_cells(); ++c)
+      smallest_volume_ratio = std::min(smallest_volume_ratio, mesh.volume[c] / v0[c]);
   }
   return worst;
 }
 
 TEST(CfdAle, SweptVolumesCloseEveryCell) {
-  Mesh mesh = Mesh::read(test::meshFromGeo("hybrid", {{"h", 0.25}}, "swept"));
-  const std::vector<Vec3> x0 = nodesAt(mesh.nodes, 0.0), x1 = nodesAt(mesh.nodes, 3e-3);
-  updateMeshGeometry(mesh, x0);
+  Mesh mesh = Mesh::read(test::mesh_from_geo("hybrid", {{"h", 0.25}}, "swept"));
+  const std::vector<Vec3> x0 = nodes_at(mesh.nodes, 0.0), x1 = nodes_at(mesh.nodes, 3e-3);
+  update_mesh_geometry(mesh, x0);
   const std::vector<double> v0 = mesh.volume;
   std::vector<double> sum(v0.size(), 0.0);
-  for (int f = 0; f < mesh.numFaces(); ++f) {
-    const double dv = faceSweptVolume(mesh, f, x0, x1);
-    sum[static_cast<std::size_t>(mesh.faceOwner[f])] += dv;
-    if (mesh.faceNeighbour[f] >= 0) sum[static_cast<std::size_t>(mesh.faceNeighbour[f])] -= dv;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const double dv = face_swept_volume(mesh, f, x0, x1);
+    sum[static_cast<std::size_t>(mesh.face_owner[f])] += dv;
+    if (mesh.face_neighbour[f] >= 0) sum[static_cast<std::size_t>(mesh.face_neighbour[f])] -= dv;
   }
-  updateMeshGeometry(mesh, x1);
+  update_mesh_geometry(mesh, x1);
   double worst = 0.0, change = 0.0;
-  for (int c = 0; c < mesh.numCells(); ++c) {
+  for (int c = 0; c < mesh.num_cells(); ++c) {
     worst = std::max(worst, std::abs(mesh.volume[c] - v0[c] - sum[c]) / v0[c]);
     change = std::max(change, std::abs(mesh.volume[c] / v0[c] - 1.0));
   }
-  std::cout << mesh.numCells() << " cells: largest volume change " << change
+  std::cout << mesh.num_cells() << " cells: largest volume change " << change
             << ", largest |dV - sum of swept volumes| / V " << worst << '\n';
   EXPECT_GT(change, 1e-3);
   EXPECT_LT(worst, 1e-13);
@@ -110,7 +110,7 @@ TEST(CfdAle, FreeStreamIsPreservedUnderRigidMotionAndDeformation) {
   for (int order : {1, 2})
     for (double mach : {0.6, 2.0}) {
       double vmin = 0.0;
-      const double d = movingFreeStream(mach, order, GridFlux::SweptVolume, 12, vmin);
+      const double d = moving_free_stream(mach, order, GridFlux::SweptVolume, 12, vmin);
       std::cout << "order " << order << ", Mach " << mach
                 << ", swept-volume grid fluxes: largest relative deviation from the free stream "
                 << "over 12 BDF2 steps " << d << " (smallest V/V0 " << vmin << ")\n";
@@ -121,7 +121,7 @@ TEST(CfdAle, FreeStreamIsPreservedUnderRigidMotionAndDeformation) {
 
 TEST(CfdAle, FreeStreamIsLostWithoutTheGeometricConservationLaw) {
   double vmin = 0.0;
-  const double d = movingFreeStream(0.6, 1, GridFlux::NodeVelocity, 12, vmin);
+  const double d = moving_free_stream(0.6, 1, GridFlux::NodeVelocity, 12, vmin);
   std::cout << "Mach 0.6, node-velocity grid speeds (GCL not satisfied): largest relative "
             << "deviation from the free stream over 12 BDF2 steps " << d << '\n';
   EXPECT_GT(d, 1e-6);

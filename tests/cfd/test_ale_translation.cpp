@@ -4,42 +4,42 @@
 
 #include <iostream>
 
+#include <flexflight/cfd/solver.hpp>
 #include "cfd_test_util.hpp"
-#include "ff/cfd/solver.hpp"
 
 namespace ff::cfd {
 namespace {
 
-std::vector<double> wallPressure(const Mesh& mesh, const SpatialOperator& sp) {
-  const Patch& p = mesh.patches[static_cast<std::size_t>(mesh.patchIndex("wall"))];
+std::vector<double> wall_pressure(const Mesh& mesh, const SpatialOperator& sp) {
+  const Patch& p = mesh.patches[static_cast<std::size_t>(mesh.patch_index("wall"))];
   std::vector<double> out;
-  for (int f = p.firstFace; f < p.firstFace + p.numFaces; ++f)
-    out.push_back(sp.boundaryPressure()[static_cast<std::size_t>(f - mesh.numInteriorFaces())]);
+  for (int f = p.first_face; f < p.first_face + p.num_faces; ++f)
+    out.push_back(sp.boundary_pressure()[static_cast<std::size_t>(f - mesh.num_interior_faces())]);
   return out;
 }
 
 TEST(CfdAle, TranslatingMeshKeepsTheFixedMeshSteadySolution) {
-  const std::string msh = test::meshFromGeo("wedge", {{"h", 0.04}}, "translation");
+  const std::string msh = test::mesh_from_geo("wedge", {{"h", 0.04}}, "translation");
   Gas gas;
-  const Vec5 inf = freestreamPrimitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
+  const Vec5 inf = freestream_primitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
   SolverOptions so;
   so.cfl = 20.0;
-  so.cflStart = 2.0;
-  so.maxIterations = 3000;
-  so.residualDrop = 10.0;
-  so.innerIterations = 30;
-  so.innerDrop = 6.0;
+  so.cfl_start = 2.0;
+  so.max_iterations = 3000;
+  so.residual_drop = 10.0;
+  so.inner_iterations = 30;
+  so.inner_drop = 6.0;
   ThreadPool pool(2);
   // Fixed mesh, steady.
-  const Mesh fixedMesh = Mesh::read(msh);
-  BoundaryConditions bcFixed(fixedMesh, gas, inf);
-  Solver fixed(fixedMesh, gas, bcFixed, SpatialOptions{}, so, pool);
+  const Mesh fixed_mesh = Mesh::read(msh);
+  BoundaryConditions bc_fixed(fixed_mesh, gas, inf);
+  Solver fixed(fixed_mesh, gas, bc_fixed, SpatialOptions{}, so, pool);
   fixed.initialise(inf);
-  const SteadyResult steady = fixed.runSteady();
+  const SteadyResult steady = fixed.run_steady();
   ASSERT_TRUE(steady.converged);
   StateField r;
   fixed.spatial().evaluate(fixed.state(), r);
-  const std::vector<double> pFixed = wallPressure(fixedMesh, fixed.spatial());
+  const std::vector<double> p_fixed = wall_pressure(fixed_mesh, fixed.spatial());
   // Moving mesh at V_g (upstream and sideways), air at V_inf + V_g.
   const Vec3 vg(-0.5 * inf[1], 0.1 * inf[1], 0.0);
   Vec5 air = inf;
@@ -49,28 +49,28 @@ TEST(CfdAle, TranslatingMeshKeepsTheFixedMeshSteadySolution) {
   // The limiter's reference speed from the relative free stream (as on the fixed mesh).
   BoundaryConditions bc(mesh, gas, inf);
   Solver moving(mesh, gas, bc, SpatialOptions{}, so, pool);
-  bc.setFreestream(air);
+  bc.set_freestream(air);
   const StateField w0 = fixed.primitive();
   moving.initialise([&](const Vec3&) { return Vec5::Zero().eval(); });
-  for (int c = 0; c < mesh.numCells(); ++c) {
+  for (int c = 0; c < mesh.num_cells(); ++c) {
     Vec5 w = w0[static_cast<std::size_t>(c)];
     w.segment<3>(1) += vg;
-    moving.state()[static_cast<std::size_t>(c)] = gas.toConservative(w);
+    moving.state()[static_cast<std::size_t>(c)] = gas.to_conservative(w);
   }
   const double dt = 2e-4;
   const int steps = 10;
   for (int n = 1; n <= steps; ++n) {
     std::vector<Vec3> x = x0;
     for (Vec3& p : x) p += vg * (n * dt);
-    moving.setNodePositions(std::move(x));
+    moving.set_node_positions(std::move(x));
     moving.advance(dt);
   }
   moving.spatial().evaluate(moving.state(), r);
-  const std::vector<double> pMoving = wallPressure(mesh, moving.spatial());
+  const std::vector<double> p_moving = wall_pressure(mesh, moving.spatial());
   double worst = 0.0;
-  for (std::size_t k = 0; k < pFixed.size(); ++k)
-    worst = std::max(worst, std::abs(pMoving[k] / pFixed[k] - 1.0));
-  std::cout << mesh.numCells() << " cells, mesh moved " << (vg * steps * dt).norm() << " m in "
+  for (std::size_t k = 0; k < p_fixed.size(); ++k)
+    worst = std::max(worst, std::abs(p_moving[k] / p_fixed[k] - 1.0));
+  std::cout << mesh.num_cells() << " cells, mesh moved " << (vg * steps * dt).norm() << " m in "
             << steps << " BDF2 steps: largest relative difference of the wall "
             << "pressure from the fixed-mesh steady solution " << worst << '\n';
   // 2e-6 measured: the steady run froze its limiter after 4 orders, the moving solver recomputes

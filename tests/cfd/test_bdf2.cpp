@@ -7,15 +7,15 @@
 #include <cmath>
 #include <iostream>
 
+#include <flexflight/cfd/solver.hpp>
 #include "cfd_test_util.hpp"
-#include "ff/cfd/solver.hpp"
 
 namespace ff::cfd {
 namespace {
 
 constexpr double kGamma = 1.4, kSpeed = 2.0, kX0 = 0.6, kSigma = 0.1, kAmplitude = 0.3;
 
-Vec5 exactPulse(const Vec3& x, double t) {
+Vec5 exact_pulse(const Vec3& x, double t) {
   const double s = (x[0] - kX0 - kSpeed * t) / kSigma;
   Vec5 w;
   w << 1.0 + kAmplitude * std::exp(-s * s), kSpeed, 0.0, 0.0, 1.0 / kGamma;  // c = 1 outside
@@ -23,45 +23,45 @@ Vec5 exactPulse(const Vec3& x, double t) {
 }
 
 /// L2 (cell average) density error at t_end after steps of end / steps.
-double pulseError(const Mesh& mesh, int steps, double end) {
+double pulse_error(const Mesh& mesh, int steps, double end) {
   Gas gas;
   gas.gamma = kGamma;
   gas.R = 1.0;
-  BoundaryConditions bc(mesh, gas, exactPulse(Vec3(-10.0, 0.0, 0.0), 0.0));
+  BoundaryConditions bc(mesh, gas, exact_pulse(Vec3(-10.0, 0.0, 0.0), 0.0));
   SpatialOptions sp;
   sp.limiter = false;  // smooth flow
   SolverOptions so;
   so.cfl = 50.0;
-  so.innerIterations = 400;
-  so.innerDrop = 9.0;
+  so.inner_iterations = 400;
+  so.inner_drop = 9.0;
   ThreadPool pool(2);
   Solver solver(mesh, gas, bc, sp, so, pool);
-  solver.initialise([](const Vec3& x) { return exactPulse(x, 0.0); });
+  solver.initialise([](const Vec3& x) { return exact_pulse(x, 0.0); });
   const double dt = end / steps;
   int inner = 0;
   for (int n = 0; n < steps; ++n) inner += solver.advance(dt);
   const StateField w = solver.primitive();
   double e2 = 0.0, v = 0.0;
-  for (int c = 0; c < mesh.numCells(); ++c) {
-    const double d = w[c][0] - exactPulse(mesh.centroid[c], solver.time())[0];
+  for (int c = 0; c < mesh.num_cells(); ++c) {
+    const double d = w[c][0] - exact_pulse(mesh.centroid[c], solver.time())[0];
     e2 += d * d * mesh.volume[c];
     v += mesh.volume[c];
   }
   const double error = std::sqrt(e2 / v);
   std::cout << steps << " steps of " << dt << " (convective CFL "
-            << kSpeed * dt * mesh.numCells() / 2.0 << "): " << inner
+            << kSpeed * dt * mesh.num_cells() / 2.0 << "): " << inner
             << " inner iterations, L2 density error " << error << '\n';
   return error;
 }
 
 TEST(CfdBdf2, PulseAdvectionIsSecondOrderInTime) {
-  const Mesh mesh = Mesh::read(test::meshFromGeo("channel", {{"n", 1000}, {"L", 2.0}}, "bdf2"));
+  const Mesh mesh = Mesh::read(test::mesh_from_geo("channel", {{"n", 1000}, {"L", 2.0}}, "bdf2"));
   const double end = 0.25;  // the pulse moves 0.5, five widths, well clear of the ends
   // 80 and 160 steps: the pulse moves 1/16 and 1/32 of its width a step, in the asymptotic
   // range (20 and 40 steps give a ratio of 2.7, 40 and 80 of 3.6; the spatial error is far
   // below: 2000 cells change the errors by < 2 %).
-  const double coarse = pulseError(mesh, 80, end);
-  const double fine = pulseError(mesh, 160, end);
+  const double coarse = pulse_error(mesh, 80, end);
+  const double fine = pulse_error(mesh, 160, end);
   const double order = std::log2(coarse / fine);
   std::cout << "BDF2: error ratio " << coarse / fine << ", observed order in time " << order
             << '\n';

@@ -17,7 +17,7 @@ int run(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string firstLine(const std::string& path) {
+std::string first_line(const std::string& path) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
@@ -25,18 +25,18 @@ std::string firstLine(const std::string& path) {
 }
 
 TEST(CfdCommand, RunsASteadyCaseAndWritesItsFiles) {
-  const std::string msh = test::meshFromGeo("wedge", {{"h", 0.04}}, "cmd");
+  const std::string msh = test::mesh_from_geo("wedge", {{"h", 0.04}}, "cmd");
   std::ofstream("cmd_wedge.cfg") << "mesh = " << msh
                                  << "\nmach = 3\ncfl = 20\ncfl_start = 2\noutput = cmd_wedge\n";
   ASSERT_EQ(run("cmd_wedge.cfg --threads 2"), 0);
-  EXPECT_EQ(firstLine("cmd_wedge_history.csv").rfind("iteration,time_step,time,seconds,res_rho", 0),
-            0u);
-  EXPECT_EQ(firstLine("cmd_wedge.vtu"), "<?xml version=\"1.0\"?>");
-  EXPECT_EQ(firstLine("cmd_wedge_surface.vtp"), "<?xml version=\"1.0\"?>");
+  EXPECT_EQ(
+      first_line("cmd_wedge_history.csv").rfind("iteration,time_step,time,seconds,res_rho", 0), 0u);
+  EXPECT_EQ(first_line("cmd_wedge.vtu"), "<?xml version=\"1.0\"?>");
+  EXPECT_EQ(first_line("cmd_wedge_surface.vtp"), "<?xml version=\"1.0\"?>");
 }
 
 TEST(CfdCommand, SweepWritesTheCoefficientTable) {
-  const std::string msh = test::meshFromGeo("cone", {{"h", 0.04}}, "cmd");
+  const std::string msh = test::mesh_from_geo("cone", {{"h", 0.04}}, "cmd");
   std::ofstream("cmd_sweep.cfg")
       << "mesh = " << msh
       << "\ncfl = 20\ncfl_start = 2\nwrite_vtk = false\nresidual_drop = 5\n"
@@ -51,11 +51,11 @@ TEST(CfdCommand, SweepWritesTheCoefficientTable) {
   EXPECT_EQ(header, "mach,CX0,CX2,CNa,Cma,Cmq,Clp,Cld,CNpa,Cmpa,xcp");
   EXPECT_EQ(row1.rfind("2.5,", 0), 0u);
   EXPECT_EQ(row2.rfind("3,", 0), 0u);
-  EXPECT_EQ(firstLine("cmd_sweep_sweep.csv").rfind("mach,alpha_deg", 0), 0u);
+  EXPECT_EQ(first_line("cmd_sweep_sweep.csv").rfind("mach,alpha_deg", 0), 0u);
 }
 
 TEST(CfdCommand, StopsOnANonPhysicalStateWithExitCode2) {
-  const std::string msh = test::meshFromGeo("wedge", {{"h", 0.04}}, "cmdblow");
+  const std::string msh = test::mesh_from_geo("wedge", {{"h", 0.04}}, "cmdblow");
   std::ofstream("cmd_blow.cfg") << "mesh = " << msh
                                 << "\nmach = 3\ncfl = 1e6\ncfl_start = 1e6\nomega = "
                                    "0.5\nupdate_limit = 0\noutput = cmd_blow\n";
@@ -68,7 +68,7 @@ TEST(CfdCommand, StopsOnANonPhysicalStateWithExitCode2) {
   EXPECT_NE(ss.str().find("non-physical state at iteration"), std::string::npos) << ss.str();
 }
 
-std::string commandLog() {
+std::string command_log() {
   std::ifstream log("command.log");
   std::stringstream ss;
   ss << log.rdbuf();
@@ -78,7 +78,7 @@ std::string commandLog() {
 TEST(CfdCommand, WarnsOfLeastSquaresAtSecondOrderOnTetrahedra) {
   // Tetrahedral mesh: a warning with least squares at second order, none with Green-Gauss or at
   // first order; the prism wedge mesh of the first test gets none with least squares.
-  const std::string tets = test::meshFromGeo("closed_body", {{"s", 2.0}}, "cmdwarn");
+  const std::string tets = test::mesh_from_geo("closed_body", {{"s", 2.0}}, "cmdwarn");
   const std::string warning = "warning: second order with least-squares gradients";
   for (const auto& [extra, warned] : std::vector<std::pair<std::string, bool>>{
            {"", true}, {"gradient = green_gauss\n", false}, {"order = 1\n", false}}) {
@@ -86,15 +86,15 @@ TEST(CfdCommand, WarnsOfLeastSquaresAtSecondOrderOnTetrahedra) {
                                   << extra
                                   << "mach = 3\nmax_iterations = 2\nwrite_vtk = false\n"
                                      "bc.wall = farfield\noutput = cmd_warn\n";
-    ASSERT_EQ(run("cmd_warn.cfg"), 0) << commandLog();
-    EXPECT_EQ(commandLog().find(warning) != std::string::npos, warned) << extra << commandLog();
+    ASSERT_EQ(run("cmd_warn.cfg"), 0) << command_log();
+    EXPECT_EQ(command_log().find(warning) != std::string::npos, warned) << extra << command_log();
   }
-  const std::string prisms = test::meshFromGeo("wedge", {{"h", 0.04}}, "cmdwarn");
+  const std::string prisms = test::mesh_from_geo("wedge", {{"h", 0.04}}, "cmdwarn");
   std::ofstream("cmd_warn.cfg") << "mesh = " << prisms
                                 << "\nmach = 3\nmax_iterations = 2\nwrite_vtk = false\n"
                                    "output = cmd_warn\n";
-  ASSERT_EQ(run("cmd_warn.cfg"), 0) << commandLog();
-  EXPECT_EQ(commandLog().find(warning), std::string::npos) << commandLog();
+  ASSERT_EQ(run("cmd_warn.cfg"), 0) << command_log();
+  EXPECT_EQ(command_log().find(warning), std::string::npos) << command_log();
 }
 
 TEST(CfdCommand, RefusesUnknownKeys) {

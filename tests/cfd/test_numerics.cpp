@@ -1,13 +1,13 @@
 // Flux, gradients, limiter, boundary states, configuration and coefficient fits.
 #include <gtest/gtest.h>
 
+#include <flexflight/cfd/boundary.hpp>
+#include <flexflight/cfd/config.hpp>
+#include <flexflight/cfd/flux_ausm_plus.hpp>
+#include <flexflight/cfd/gradient.hpp>
+#include <flexflight/cfd/limiter.hpp>
+#include <flexflight/cfd/sweep.hpp>
 #include "cfd_test_util.hpp"
-#include "ff/cfd/boundary.hpp"
-#include "ff/cfd/config.hpp"
-#include "ff/cfd/flux_ausm_plus.hpp"
-#include "ff/cfd/gradient.hpp"
-#include "ff/cfd/limiter.hpp"
-#include "ff/cfd/sweep.hpp"
 
 namespace ff::cfd {
 namespace {
@@ -25,12 +25,12 @@ TEST(CfdFlux, AusmPlusIsConsistentWithTheEulerFlux) {
   for (double mach : {0.0, 0.3, 0.9, 1.0, 1.5, 3.0, -0.7, -2.0}) {
     const double c = std::sqrt(1.4 * 1e5 / 1.2);
     const Vec5 w = state(1.2, mach * c * n[0] + 10.0, mach * c * n[1], mach * c * n[2] - 5.0, 1e5);
-    const Vec5 exact = eulerFluxPrimitive(gas, w, n, 0.0);
+    const Vec5 exact = euler_flux_primitive(gas, w, n, 0.0);
     const Vec5 got = flux(w, w, n, 0.0);
     EXPECT_LT((got - exact).norm(), 1e-12 * exact.norm()) << "Mach " << mach;
     // With a moving face the flux is the Euler flux relative to it.
     const Vec5 moving = flux(w, w, n, 17.0);
-    EXPECT_LT((moving - eulerFluxPrimitive(gas, w, n, 17.0)).norm(), 1e-12 * exact.norm());
+    EXPECT_LT((moving - euler_flux_primitive(gas, w, n, 17.0)).norm(), 1e-12 * exact.norm());
   }
 }
 
@@ -39,8 +39,8 @@ TEST(CfdFlux, SupersonicFluxIsUpwind) {
   AusmPlusFlux flux(gas);
   const Vec3 n(1.0, 0.0, 0.0);
   const Vec5 l = state(1.0, 800.0, 10.0, 0.0, 1e5), r = state(2.0, 700.0, 0.0, 0.0, 3e5);
-  EXPECT_LT((flux(l, r, n, 0.0) - eulerFluxPrimitive(gas, l, n, 0.0)).norm(), 1e-9);
-  EXPECT_LT((flux(r, l, -n, 0.0) - eulerFluxPrimitive(gas, l, -n, 0.0)).norm(), 1e-9 * 1e6);
+  EXPECT_LT((flux(l, r, n, 0.0) - euler_flux_primitive(gas, l, n, 0.0)).norm(), 1e-9);
+  EXPECT_LT((flux(r, l, -n, 0.0) - euler_flux_primitive(gas, l, -n, 0.0)).norm(), 1e-9 * 1e6);
 }
 
 TEST(CfdFlux, MirroredStateCarriesNoMass) {
@@ -60,63 +60,63 @@ TEST(CfdFlux, MirroredStateCarriesNoMass) {
 }
 
 TEST(CfdGradient, ExactForLinearFieldsInInteriorCells) {
-  const Mesh mesh = Mesh::read(test::meshFromGeo("hybrid", {}, "grad"));
+  const Mesh mesh = Mesh::read(test::mesh_from_geo("hybrid", {}, "grad"));
   ThreadPool pool(2);
   Grad5 slope;
   slope << 1, 2, 3, -1, 0.5, 0.25, 2, 0, -2, 0.1, 0.2, 0.3, 4, 5, 6;
-  StateField w(static_cast<std::size_t>(mesh.numCells())),
-      wb(static_cast<std::size_t>(mesh.numBoundaryFaces()));
+  StateField w(static_cast<std::size_t>(mesh.num_cells())),
+      wb(static_cast<std::size_t>(mesh.num_boundary_faces()));
   const Vec5 base = state(1, 2, 3, 4, 5);
-  for (int c = 0; c < mesh.numCells(); ++c) w[c] = base + slope * mesh.centroid[c];
-  for (int b = 0; b < mesh.numBoundaryFaces(); ++b)
-    wb[b] = base + slope * mesh.faceCentroid[mesh.numInteriorFaces() + b];
+  for (int c = 0; c < mesh.num_cells(); ++c) w[c] = base + slope * mesh.centroid[c];
+  for (int b = 0; b < mesh.num_boundary_faces(); ++b)
+    wb[b] = base + slope * mesh.face_centroid[mesh.num_interior_faces() + b];
   for (GradientMethod method : {GradientMethod::LeastSquares, GradientMethod::GreenGauss}) {
     std::vector<Grad5> g;
-    makeGradient(method, mesh)->compute(w, wb, g, pool);
-    double worst = 0.0, worstRegular = 0.0;
-    for (int c = 0; c < mesh.numCells(); ++c) {
+    make_gradient(method, mesh)->compute(w, wb, g, pool);
+    double worst = 0.0, worst_regular = 0.0;
+    for (int c = 0; c < mesh.num_cells(); ++c) {
       const double e = (g[c] - slope).norm();
       worst = std::max(worst, e);
       // Hexahedra of the structured block whose neighbours are all hexahedra (uniform spacing).
-      bool regular = mesh.cellType[c] == CellType::Hex;
-      for (int k = mesh.cellFaceStart[c]; k < mesh.cellFaceStart[c + 1] && regular; ++k) {
-        const int f = mesh.cellFaces[k];
-        const int o = mesh.faceOwner[f] == c ? mesh.faceNeighbour[f] : mesh.faceOwner[f];
-        regular = o >= 0 && mesh.cellType[o] == CellType::Hex;
+      bool regular = mesh.cell_type[c] == CellType::Hex;
+      for (int k = mesh.cell_face_start[c]; k < mesh.cell_face_start[c + 1] && regular; ++k) {
+        const int f = mesh.cell_faces[k];
+        const int o = mesh.face_owner[f] == c ? mesh.face_neighbour[f] : mesh.face_owner[f];
+        regular = o >= 0 && mesh.cell_type[o] == CellType::Hex;
       }
-      if (regular) worstRegular = std::max(worstRegular, e);
+      if (regular) worst_regular = std::max(worst_regular, e);
     }
     std::cout << (method == GradientMethod::LeastSquares ? "least squares" : "Green-Gauss")
               << " gradient error on a linear field: worst " << worst
-              << ", worst on regular hexahedra " << worstRegular << '\n';
+              << ", worst on regular hexahedra " << worst_regular << '\n';
     if (method == GradientMethod::LeastSquares) {
       EXPECT_LT(worst, 1e-10);
     }
-    EXPECT_LT(worstRegular, 1e-10);  // Green-Gauss with face averages: exact on regular cells
+    EXPECT_LT(worst_regular, 1e-10);  // Green-Gauss with face averages: exact on regular cells
   }
 }
 
 TEST(CfdLimiter, VenkatakrishnanStaysInRangeAndLimitsAJump) {
-  const Mesh mesh = Mesh::read(test::meshFromGeo("hybrid", {}, "limiter"));
+  const Mesh mesh = Mesh::read(test::mesh_from_geo("hybrid", {}, "limiter"));
   ThreadPool pool(1);
-  StateField w(static_cast<std::size_t>(mesh.numCells())),
-      wb(static_cast<std::size_t>(mesh.numBoundaryFaces()));
-  for (int c = 0; c < mesh.numCells(); ++c)
+  StateField w(static_cast<std::size_t>(mesh.num_cells())),
+      wb(static_cast<std::size_t>(mesh.num_boundary_faces()));
+  for (int c = 0; c < mesh.num_cells(); ++c)
     w[c] = mesh.centroid[c][0] < 1.0 ? state(1, 0, 0, 0, 1) : state(2, 0, 0, 0, 3);
-  for (int b = 0; b < mesh.numBoundaryFaces(); ++b)
-    wb[b] = w[mesh.faceOwner[mesh.numInteriorFaces() + b]];
+  for (int b = 0; b < mesh.num_boundary_faces(); ++b)
+    wb[b] = w[mesh.face_owner[mesh.num_interior_faces() + b]];
   std::vector<Grad5> g;
   LeastSquaresGradient(mesh).compute(w, wb, g, pool);
   StateField phi;
   VenkatakrishnanLimiter(mesh, 0.5, state(1, 1, 1, 1, 1), 1.0).compute(w, wb, g, phi, pool);
-  for (int c = 0; c < mesh.numCells(); ++c) {
+  for (int c = 0; c < mesh.num_cells(); ++c) {
     EXPECT_GE(phi[c].minCoeff(), 0.0);
     EXPECT_LE(phi[c].maxCoeff(), 1.0 + 1e-12);
     // No new extrema: the limited reconstruction stays within the neighbours' range.
-    for (int k = mesh.cellFaceStart[c]; k < mesh.cellFaceStart[c + 1]; ++k) {
-      const int f = mesh.cellFaces[k];
+    for (int k = mesh.cell_face_start[c]; k < mesh.cell_face_start[c + 1]; ++k) {
+      const int f = mesh.cell_faces[k];
       const double rho =
-          w[c][0] + phi[c][0] * g[c].row(0).dot(mesh.faceCentroid[f] - mesh.centroid[c]);
+          w[c][0] + phi[c][0] * g[c].row(0).dot(mesh.face_centroid[f] - mesh.centroid[c]);
       EXPECT_GE(rho, 1.0 - 0.02);
       EXPECT_LE(rho, 2.0 + 0.02);
     }
@@ -124,27 +124,27 @@ TEST(CfdLimiter, VenkatakrishnanStaysInRangeAndLimitsAJump) {
 }
 
 TEST(CfdBoundary, FarfieldKeepsTheFreeStreamAndWallsReflect) {
-  const Mesh mesh = Mesh::read(test::meshFromGeo("hybrid", {}, "bc"));
+  const Mesh mesh = Mesh::read(test::mesh_from_geo("hybrid", {}, "bc"));
   Gas gas;
   for (double mach : {0.5, 2.5}) {
-    const Vec5 inf = freestreamPrimitive(gas, mach, 0.1, 0.05, 1e5, 300.0);
+    const Vec5 inf = freestream_primitive(gas, mach, 0.1, 0.05, 1e5, 300.0);
     BoundaryConditions bc(mesh, gas, inf);
-    for (int b = 0; b < mesh.numBoundaryFaces(); ++b)
+    for (int b = 0; b < mesh.num_boundary_faces(); ++b)
       EXPECT_LT((bc.ghost(b, inf) - inf).norm(), 1e-9 * inf.norm());
   }
 }
 
 TEST(CfdConfig, ParsesAndRefusesUnknownKeys) {
-  Config c = Config::fromString(
+  Config c = Config::from_string(
       "mesh = a.msh  # comment\nmach = 3\nsweep_alpha = 0, 2 4\nbc.top = farfield\n");
   EXPECT_EQ(c.text("mesh"), "a.msh");
   EXPECT_DOUBLE_EQ(c.number("mach"), 3.0);
   EXPECT_EQ(c.numbers("sweep_alpha"), (std::vector<double>{0, 2, 4}));
-  EXPECT_EQ(c.withPrefix("bc.").at("top"), "farfield");
-  EXPECT_NO_THROW(c.checkAllUsed());
-  Config d = Config::fromString("mesh = a.msh\nmahc = 3\n");
-  EXPECT_THROW((void)readCaseSetup(d), std::runtime_error);
-  EXPECT_THROW((void)Config::fromString("no equals sign\n"), std::runtime_error);
+  EXPECT_EQ(c.with_prefix("bc.").at("top"), "farfield");
+  EXPECT_NO_THROW(c.check_all_used());
+  Config d = Config::from_string("mesh = a.msh\nmahc = 3\n");
+  EXPECT_THROW((void)read_case_setup(d), std::runtime_error);
+  EXPECT_THROW((void)Config::from_string("no equals sign\n"), std::runtime_error);
 }
 
 TEST(CfdSweep, FitsTheCoefficientModelColumns) {
@@ -152,13 +152,13 @@ TEST(CfdSweep, FitsTheCoefficientModelColumns) {
   for (double a : {-4.0, 0.0, 2.0, 6.0}) {
     SweepPoint p;
     p.mach = 2.0;
-    p.alphaDeg = a;
+    p.alpha_deg = a;
     const double s = std::sin(a * std::numbers::pi / 180.0);  // the model's form
     p.result.forces.cf = Vec3(0.3 + 2.5 * s * s, 0.0, 4.0 * s);
     p.result.forces.cm = Vec3(0.0, -7.0 * s, 0.0);
     pts.push_back(p);
   }
-  const ModelRow row = fitModelRow(2.0, pts);
+  const ModelRow row = fit_model_row(2.0, pts);
   EXPECT_NEAR(row.cx0, 0.3, 1e-12);
   EXPECT_NEAR(row.cx2, 2.5, 1e-10);
   EXPECT_NEAR(row.cna, 4.0, 1e-12);

@@ -4,8 +4,8 @@
 
 #include <iostream>
 
+#include <flexflight/cfd/solver.hpp>
 #include "cfd_test_util.hpp"
-#include "ff/cfd/solver.hpp"
 
 namespace ff::cfd {
 namespace {
@@ -13,7 +13,7 @@ namespace {
 constexpr double kRi = 1.0, kMi = 2.25, kGamma = 1.4;
 
 // Exact state at x: rho_i = 1, c_i = 1 at the inner radius; velocity ~ 1/r, isentropic.
-Vec5 exactVortex(const Vec3& x) {
+Vec5 exact_vortex(const Vec3& x) {
   const double r = x.head<2>().norm();
   const double rho = std::pow(1.0 + 0.5 * (kGamma - 1.0) * kMi * kMi * (1.0 - kRi * kRi / (r * r)),
                               1.0 / (kGamma - 1.0));
@@ -29,25 +29,25 @@ struct OrderRun {
   int cells = 0;
 };
 
-OrderRun runVortex(int n, bool limiter) {
-  const std::string msh = test::meshFromGeo("vortex", {{"n", n}}, "n" + std::to_string(n));
+OrderRun run_vortex(int n, bool limiter) {
+  const std::string msh = test::mesh_from_geo("vortex", {{"n", n}}, "n" + std::to_string(n));
   const Mesh mesh = Mesh::read(msh);
   Gas gas;
   gas.gamma = kGamma;
   gas.R = 1.0;
-  BoundaryConditions bc(mesh, gas, exactVortex(Vec3(kRi, 0.0, 0.0)));
-  bc.setPatchState(mesh.patchIndex("inlet"), exactVortex);
+  BoundaryConditions bc(mesh, gas, exact_vortex(Vec3(kRi, 0.0, 0.0)));
+  bc.set_patch_state(mesh.patch_index("inlet"), exact_vortex);
   SpatialOptions sp;
   sp.limiter = limiter;
   SolverOptions so;
   so.cfl = 20.0;
-  so.cflStart = 2.0;
-  so.maxIterations = 4000;
+  so.cfl_start = 2.0;
+  so.max_iterations = 4000;
   ThreadPool pool(2);
   Solver solver(mesh, gas, bc, sp, so, pool);
   // Start from a uniform inflow state so that the residual has far to fall.
   solver.initialise([](const Vec3& x) {
-    Vec5 w = exactVortex(Vec3(1.2, 0.0, 0.0));
+    Vec5 w = exact_vortex(Vec3(1.2, 0.0, 0.0));
     const double r = x.head<2>().norm();
     const double u = w[2];
     w[1] = -u * x[1] / r;
@@ -55,12 +55,12 @@ OrderRun runVortex(int n, bool limiter) {
     return w;
   });
   OrderRun out;
-  out.cells = mesh.numCells();
-  out.steady = solver.runSteady();
+  out.cells = mesh.num_cells();
+  out.steady = solver.run_steady();
   const StateField w = solver.primitive();
   double e2 = 0.0, vol = 0.0;
-  for (int c = 0; c < mesh.numCells(); ++c) {
-    const double d = w[c][0] - exactVortex(mesh.centroid[c])[0];
+  for (int c = 0; c < mesh.num_cells(); ++c) {
+    const double d = w[c][0] - exact_vortex(mesh.centroid[c])[0];
     e2 += d * d * mesh.volume[c];
     vol += mesh.volume[c];
   }
@@ -68,12 +68,12 @@ OrderRun runVortex(int n, bool limiter) {
   return out;
 }
 
-void checkOrder(std::vector<int> ns, bool limiter, double low, double high) {
+void check_order(std::vector<int> ns, bool limiter, double low, double high) {
   std::vector<OrderRun> runs;
   for (int n : ns) {
-    runs.push_back(runVortex(n, limiter));
+    runs.push_back(run_vortex(n, limiter));
     std::cout << "vortex n=" << n << " cells=" << runs.back().cells << " L2(rho error) "
-              << runs.back().error << ", residual drop " << runs.back().steady.ordersDropped
+              << runs.back().error << ", residual drop " << runs.back().steady.orders_dropped
               << " in " << runs.back().steady.iterations << " iterations\n";
     EXPECT_TRUE(runs.back().steady.converged);
   }
@@ -89,7 +89,7 @@ void checkOrder(std::vector<int> ns, bool limiter, double low, double high) {
   }
 }
 
-TEST(CfdOrder, SupersonicVortexSecondOrder) { checkOrder({8, 16, 32}, false, 1.8, 2.3); }
+TEST(CfdOrder, SupersonicVortexSecondOrder) { check_order({8, 16, 32}, false, 1.8, 2.3); }
 
 }  // namespace
 }  // namespace ff::cfd

@@ -5,16 +5,16 @@
 #include <cmath>
 #include <fstream>
 
+#include <flexflight/cfd/case_runner.hpp>
+#include <flexflight/cfd/solver.hpp>
 #include "cfd_test_util.hpp"
-#include "ff/cfd/case_runner.hpp"
-#include "ff/cfd/solver.hpp"
 
 namespace ff::cfd {
 namespace {
 
-double maxDeviation(const Solver& s, const Gas& gas, const Vec5& inf) {
+double max_deviation(const Solver& s, const Gas& gas, const Vec5& inf) {
   double worst = 0.0;
-  const Vec5 u = gas.toConservative(inf);
+  const Vec5 u = gas.to_conservative(inf);
   for (const Vec5& x : s.state())
     worst =
         std::max(worst, ((x - u).cwiseQuotient(u.cwiseAbs().cwiseMax(u[0]))).cwiseAbs().maxCoeff());
@@ -22,23 +22,23 @@ double maxDeviation(const Solver& s, const Gas& gas, const Vec5& inf) {
 }
 
 TEST(CfdSolver, FreeStreamIsPreservedOnAHybridMesh) {
-  const Mesh mesh = Mesh::read(test::meshFromGeo("hybrid", {}, "freestream"));
+  const Mesh mesh = Mesh::read(test::mesh_from_geo("hybrid", {}, "freestream"));
   Gas gas;
   for (double mach : {0.6, 2.0}) {
-    const Vec5 inf = freestreamPrimitive(gas, mach, 0.2, 0.1, 101325.0, 288.15);
+    const Vec5 inf = freestream_primitive(gas, mach, 0.2, 0.1, 101325.0, 288.15);
     BoundaryConditions bc(mesh, gas, inf);
     ThreadPool pool(2);
     SolverOptions so;
-    so.maxIterations = 50;
-    so.residualDrop = 100.0;  // run all iterations
+    so.max_iterations = 50;
+    so.residual_drop = 100.0;  // run all iterations
     Solver steady(mesh, gas, bc, SpatialOptions{}, so, pool);
     steady.initialise(inf);
-    steady.runSteady();
-    const double ds = maxDeviation(steady, gas, inf);
+    steady.run_steady();
+    const double ds = max_deviation(steady, gas, inf);
     Solver unsteady(mesh, gas, bc, SpatialOptions{}, so, pool);
     unsteady.initialise(inf);
     for (int n = 0; n < 5; ++n) unsteady.advance(1e-4);
-    const double du = maxDeviation(unsteady, gas, inf);
+    const double du = max_deviation(unsteady, gas, inf);
     std::cout << "Mach " << mach << ": largest relative deviation from the free stream after 50 "
               << "steady iterations " << ds << ", after 5 BDF2 steps " << du << '\n';
     EXPECT_LT(ds, 1e-12);
@@ -53,21 +53,21 @@ TEST(CfdSolver, GreenGaussSecondOrderDampsAPerturbedSupersonicStream) {
   // (With the face-neighbour least-squares gradients it grows on this mesh, as on the benchmark's
   // projectile mesh: printed, not asserted. bench/cfd/run_benchmark.sh uses Green-Gauss.)
   MeshOptions mo;
-  mo.bcOverrides["wall"] = BcType::Farfield;
-  const Mesh mesh = Mesh::read(test::meshFromGeo("closed_body", {{"s", 1.0}}, "stability"), mo);
+  mo.bc_overrides["wall"] = BcType::Farfield;
+  const Mesh mesh = Mesh::read(test::mesh_from_geo("closed_body", {{"s", 1.0}}, "stability"), mo);
   Gas gas;
-  const Vec5 inf = freestreamPrimitive(gas, 3.0, 0.035, 0.0, 101325.0, 288.15);
+  const Vec5 inf = freestream_primitive(gas, 3.0, 0.035, 0.0, 101325.0, 288.15);
   BoundaryConditions bc(mesh, gas, inf);
   ThreadPool pool(2);
   SolverOptions so;
   so.cfl = 20.0;
-  so.cflStart = 2.0;
-  so.maxIterations = 200;
-  so.residualDrop = 100.0;
-  so.divergenceRise = 0.0;
-  so.updateLimit = 0.0;
-  so.localFirstOrderHold = 0;
-  auto deviationAfter = [&](GradientMethod method) {
+  so.cfl_start = 2.0;
+  so.max_iterations = 200;
+  so.residual_drop = 100.0;
+  so.divergence_rise = 0.0;
+  so.update_limit = 0.0;
+  so.local_first_order_hold = 0;
+  auto deviation_after = [&](GradientMethod method) {
     SpatialOptions sp;
     sp.gradient = method;
     sp.limiter = false;
@@ -79,34 +79,34 @@ TEST(CfdSolver, GreenGaussSecondOrderDampsAPerturbedSupersonicStream) {
       return w;
     });
     try {
-      s.runSteady();
+      s.run_steady();
     } catch (const NonPhysicalStateError&) {
       return 1.0;
     }
-    return maxDeviation(s, gas, inf);
+    return max_deviation(s, gas, inf);
   };
-  const double gg = deviationAfter(GradientMethod::GreenGauss);
-  const double ls = deviationAfter(GradientMethod::LeastSquares);
+  const double gg = deviation_after(GradientMethod::GreenGauss);
+  const double ls = deviation_after(GradientMethod::LeastSquares);
   std::cout << "largest relative deviation from the free stream after 200 iterations, from 1e-3: "
             << "Green-Gauss " << gg << ", least squares " << ls << '\n';
   EXPECT_LT(gg, 1e-7);
 }
 
 TEST(CfdSolver, ResultDoesNotDependOnTheThreadCount) {
-  const Mesh mesh = Mesh::read(test::meshFromGeo("wedge", {{"h", 0.04}}, "threads"));
+  const Mesh mesh = Mesh::read(test::mesh_from_geo("wedge", {{"h", 0.04}}, "threads"));
   Gas gas;
-  const Vec5 inf = freestreamPrimitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
+  const Vec5 inf = freestream_primitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
   BoundaryConditions bc(mesh, gas, inf);
   SolverOptions so;
-  so.maxIterations = 40;
-  so.residualDrop = 100.0;
+  so.max_iterations = 40;
+  so.residual_drop = 100.0;
   StateField results[2];
   std::vector<Vec5> residuals[2];  // the RMS reductions too (one partial sum per chunk)
   for (int t : {1, 2}) {
     ThreadPool pool(t);
     Solver s(mesh, gas, bc, SpatialOptions{}, so, pool);
     s.initialise(inf);
-    s.runSteady([&](const IterationRecord& r) { residuals[t - 1].push_back(r.residual); });
+    s.run_steady([&](const IterationRecord& r) { residuals[t - 1].push_back(r.residual); });
     results[t - 1] = s.state();
   }
   for (std::size_t c = 0; c < results[0].size(); ++c)
@@ -117,67 +117,68 @@ TEST(CfdSolver, ResultDoesNotDependOnTheThreadCount) {
 }
 
 TEST(CfdSolver, NonPhysicalStateStopsWithCellAndIteration) {
-  const Mesh mesh = Mesh::read(test::meshFromGeo("wedge", {{"h", 0.04}}, "blowup"));
+  const Mesh mesh = Mesh::read(test::mesh_from_geo("wedge", {{"h", 0.04}}, "blowup"));
   Gas gas;
-  const Vec5 inf = freestreamPrimitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
+  const Vec5 inf = freestream_primitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
   BoundaryConditions bc(mesh, gas, inf);
   ThreadPool pool(2);
   SolverOptions so;
-  so.cfl = so.cflStart = 1e6;  // with an under-relaxed diagonal: unstable on purpose
+  so.cfl = so.cfl_start = 1e6;  // with an under-relaxed diagonal: unstable on purpose
   so.omega = 0.5;
-  so.updateLimit = 0.0;     // no scaling of large updates
-  so.divergenceRise = 0.0;  // let it run into the non-physical state
-  so.maxIterations = 50;
+  so.update_limit = 0.0;     // no scaling of large updates
+  so.divergence_rise = 0.0;  // let it run into the non-physical state
+  so.max_iterations = 50;
   Solver s(mesh, gas, bc, SpatialOptions{}, so, pool);
   s.initialise(inf);
   try {
-    s.runSteady();
+    s.run_steady();
     FAIL() << "no stop";
   } catch (const NonPhysicalStateError& e) {
     std::cout << e.what() << '\n';
     EXPECT_GE(e.cell(), 0);
-    EXPECT_LT(e.cell(), mesh.numCells());
-    EXPECT_EQ(e.element(), mesh.elementTag[e.cell()]);
+    EXPECT_LT(e.cell(), mesh.num_cells());
+    EXPECT_EQ(e.element(), mesh.element_tag[e.cell()]);
     EXPECT_GE(e.iteration(), 1);
     EXPECT_NE(std::string(e.what()).find("iteration " + std::to_string(e.iteration())),
               std::string::npos);
     EXPECT_NE(std::string(e.what()).find("cell " + std::to_string(e.cell())), std::string::npos);
   }
-  for (const Vec5& u : s.state()) ASSERT_TRUE(isPhysical(gas, u));  // the last good solution
+  for (const Vec5& u : s.state()) ASSERT_TRUE(is_physical(gas, u));  // the last good solution
 }
 
-// A residual that climbs above its first value by more than divergenceRise orders stops the
+// A residual that climbs above its first value by more than divergence_rise orders stops the
 // run instead of letting it finish with meaningless coefficients. An unstable pseudo-time step
 // (huge CFL, under-relaxed diagonal) with the update limiter on keeps the state physical while
 // the residual climbs; the run with the check off measures the climb, the threshold is half of it.
 TEST(CfdSolver, RisingResidualStopsAsDiverged) {
-  const Mesh mesh = Mesh::read(test::meshFromGeo("wedge", {{"h", 0.04}}, "diverge"));
+  const Mesh mesh = Mesh::read(test::mesh_from_geo("wedge", {{"h", 0.04}}, "diverge"));
   Gas gas;
-  const Vec5 inf = freestreamPrimitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
+  const Vec5 inf = freestream_primitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
   BoundaryConditions bc(mesh, gas, inf);
   ThreadPool pool(2);
   SolverOptions so;
-  so.cfl = so.cflStart = 1e6;
+  so.cfl = so.cfl_start = 1e6;
   so.omega = 0.5;
-  so.maxIterations = 30;
-  so.residualDrop = 100.0;
-  so.divergenceRise = 0.0;
+  so.max_iterations = 30;
+  so.residual_drop = 100.0;
+  so.divergence_rise = 0.0;
   double peak = 0.0;
   {
     Solver s(mesh, gas, bc, SpatialOptions{}, so, pool);
     s.initialise(inf);
     try {
-      s.runSteady([&](const IterationRecord& r) { peak = std::max(peak, std::log10(r.relative)); });
+      s.run_steady(
+          [&](const IterationRecord& r) { peak = std::max(peak, std::log10(r.relative)); });
     } catch (const NonPhysicalStateError&) {
       // the climb before the blow-up is what counts
     }
   }
   ASSERT_GT(peak, 0.0) << "the residual never rose above its first value";
-  so.divergenceRise = 0.5 * peak;
+  so.divergence_rise = 0.5 * peak;
   Solver s(mesh, gas, bc, SpatialOptions{}, so, pool);
   s.initialise(inf);
   try {
-    s.runSteady();
+    s.run_steady();
     FAIL() << "no stop";
   } catch (const DivergedError& e) {
     EXPECT_GE(e.iteration(), 2);
@@ -186,15 +187,15 @@ TEST(CfdSolver, RisingResidualStopsAsDiverged) {
 }
 
 TEST(CfdSolver, CaseRunnerWritesTheLastGoodSolution) {
-  const std::string msh = test::meshFromGeo("wedge", {{"h", 0.04}}, "lastgood");
-  Config c = Config::fromString(
+  const std::string msh = test::mesh_from_geo("wedge", {{"h", 0.04}}, "lastgood");
+  Config c = Config::from_string(
       "mesh = " + msh +
       "\nmach = 3\ncfl = 1e6\ncfl_start = 1e6\nomega = 0.5\nupdate_limit = 0\noutput = "
       "blowup\nmax_iterations = 50\n");
-  const CaseSetup setup = readCaseSetup(c);
+  const CaseSetup setup = read_case_setup(c);
   std::filesystem::remove("blowup_lastgood.vtu");
   std::ostringstream log;
-  EXPECT_THROW(runCase(setup, log), NonPhysicalStateError);
+  EXPECT_THROW(run_case(setup, log), NonPhysicalStateError);
   EXPECT_TRUE(std::filesystem::exists("blowup_lastgood.vtu")) << log.str();
   EXPECT_NE(log.str().find("non-physical state at iteration"), std::string::npos);
 }

@@ -1,6 +1,6 @@
 // Wall loads from a CFD solution (ff::cfd::SurfaceLoads): a uniform pressure on a closed body
 // gives no force and no moment; Q_i is the work of the pressure per unit modal coordinate,
-// checked against the pressure times the volumes the wall faces sweep (faceSweptVolume) when the
+// checked against the pressure times the volumes the wall faces sweep (face_swept_volume) when the
 // wall is moved by +-eps Phi (central difference); rigid translation and rotation modes give
 // the body-axis force and moment components.
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include <flexflight/cfd/ale.hpp>
+#include <flexflight/cfd/surface_loads.hpp>
 #include "cfd_test_util.hpp"
-#include "ff/cfd/ale.hpp"
-#include "ff/cfd/surface_loads.hpp"
 
 namespace ff::cfd {
 namespace {
@@ -18,7 +18,7 @@ namespace {
 class SurfaceLoadsTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    mesh_ = new Mesh(Mesh::read(test::meshFromGeo("closed_body", {{"s", 1.0}}, "loads")));
+    mesh_ = new Mesh(Mesh::read(test::mesh_from_geo("closed_body", {{"s", 1.0}}, "loads")));
   }
   static void TearDownTestSuite() { delete mesh_; }
   static Mesh* mesh_;
@@ -26,18 +26,18 @@ class SurfaceLoadsTest : public ::testing::Test {
   // Body with x aft, z up in the mesh: body axes diag(-1, 1, -1), centroid at 0.45 m.
   static BodyAxes axes() {
     BodyAxes a;
-    a.bodyFromMesh = Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();
-    a.cgMesh = Vec3(0.45, 0.0, 0.0);
+    a.body_from_mesh = Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();
+    a.cg_mesh = Vec3(0.45, 0.0, 0.0);
     return a;
   }
-  static double pressureAt(const Vec3& x) {
+  static double pressure_at(const Vec3& x) {
     return 1e5 * (1.0 + 0.3 * std::sin(4.0 * x.x()) + 0.2 * x.y() / 0.05 - 0.1 * x.z() / 0.05);
   }
-  static std::vector<double> pressureField(const Mesh& m) {
-    std::vector<double> p(static_cast<std::size_t>(m.numBoundaryFaces()), 0.0);
-    for (int f = m.numInteriorFaces(); f < m.numFaces(); ++f)
-      p[static_cast<std::size_t>(f - m.numInteriorFaces())] =
-          pressureAt(m.faceCentroid[static_cast<std::size_t>(f)]);
+  static std::vector<double> pressure_field(const Mesh& m) {
+    std::vector<double> p(static_cast<std::size_t>(m.num_boundary_faces()), 0.0);
+    for (int f = m.num_interior_faces(); f < m.num_faces(); ++f)
+      p[static_cast<std::size_t>(f - m.num_interior_faces())] =
+          pressure_at(m.face_centroid[static_cast<std::size_t>(f)]);
     return p;
   }
 };
@@ -46,22 +46,22 @@ Mesh* SurfaceLoadsTest::mesh_ = nullptr;
 TEST_F(SurfaceLoadsTest, UniformPressureGivesNoForceOrMoment) {
   const Mesh& m = *mesh_;
   const SurfaceLoads loads(m);
-  ASSERT_GT(loads.wallFaces().size(), 500u);
+  ASSERT_GT(loads.wall_faces().size(), 500u);
   const double p = 101325.0;
-  std::vector<double> pb(static_cast<std::size_t>(m.numBoundaryFaces()), p);
+  std::vector<double> pb(static_cast<std::size_t>(m.num_boundary_faces()), p);
   double area = 0.0;
-  for (int f : loads.wallFaces()) area += m.faceArea[static_cast<std::size_t>(f)];
+  for (int f : loads.wall_faces()) area += m.face_area[static_cast<std::size_t>(f)];
   const SurfaceLoadResult r = loads.integrate(m, pb, 0.0, axes());
   const double scale = p * area;  // the size of the terms that cancel
   std::printf("wall faces %zu, area %.4f m2: |F|/(pA) = %.2e, |M|/(pA L) = %.2e\n",
-              loads.wallFaces().size(), area, r.forceBody.norm() / scale,
-              r.momentBody.norm() / scale);
-  EXPECT_LT(r.forceBody.norm(), 1e-13 * scale);
-  EXPECT_LT(r.momentBody.norm(), 1e-13 * scale);
-  // pRef removes a uniform part exactly.
-  const SurfaceLoadResult g = loads.integrate(m, pressureField(m), 1e5, axes());
-  const SurfaceLoadResult h = loads.integrate(m, pressureField(m), 0.0, axes());
-  EXPECT_LT((g.forceBody - h.forceBody).norm(), 1e-12 * scale);
+              loads.wall_faces().size(), area, r.force_body.norm() / scale,
+              r.moment_body.norm() / scale);
+  EXPECT_LT(r.force_body.norm(), 1e-13 * scale);
+  EXPECT_LT(r.moment_body.norm(), 1e-13 * scale);
+  // p_ref removes a uniform part exactly.
+  const SurfaceLoadResult g = loads.integrate(m, pressure_field(m), 1e5, axes());
+  const SurfaceLoadResult h = loads.integrate(m, pressure_field(m), 0.0, axes());
+  EXPECT_LT((g.force_body - h.force_body).norm(), 1e-12 * scale);
 }
 
 TEST_F(SurfaceLoadsTest, GeneralisedForceIsTheWorkOfThePressure) {
@@ -76,30 +76,30 @@ TEST_F(SurfaceLoadsTest, GeneralisedForceIsTheWorkOfThePressure) {
   auto phi1 = [](const Vec3& xb) {
     return Vec3(0.2 * xb.x(), xb.y() * (1.0 + xb.x()), 0.5 * xb.z() * xb.z() / 0.05);
   };
-  const std::vector<double> pb = pressureField(m);
+  const std::vector<double> pb = pressure_field(m);
   std::vector<std::vector<Vec3>> shapes;
-  std::vector<std::vector<Vec3>> nodeShapes(2);
-  for (int node : loads.wallNodes()) {
-    const Vec3 xb = a.bodyFromMesh * m.nodes[static_cast<std::size_t>(node)];
-    nodeShapes[0].push_back(phi0(xb));
-    nodeShapes[1].push_back(phi1(xb));
+  std::vector<std::vector<Vec3>> node_shapes(2);
+  for (int node : loads.wall_nodes()) {
+    const Vec3 xb = a.body_from_mesh * m.nodes[static_cast<std::size_t>(node)];
+    node_shapes[0].push_back(phi0(xb));
+    node_shapes[1].push_back(phi1(xb));
   }
-  for (const auto& ns : nodeShapes) shapes.push_back(loads.faceMeans(m, ns));
+  for (const auto& ns : node_shapes) shapes.push_back(loads.face_means(m, ns));
   const SurfaceLoadResult r = loads.integrate(m, pb, 0.0, a, shapes);
-  const Mat3 meshFromBody = a.bodyFromMesh.transpose();
+  const Mat3 mesh_from_body = a.body_from_mesh.transpose();
   const double eps = 1e-5;
   for (int i = 0; i < 2; ++i) {
     std::vector<Vec3> xp = m.nodes, xm = m.nodes;
-    for (std::size_t k = 0; k < loads.wallNodes().size(); ++k) {
-      const auto n = static_cast<std::size_t>(loads.wallNodes()[k]);
-      xp[n] += eps * meshFromBody * nodeShapes[static_cast<std::size_t>(i)][k];
-      xm[n] -= eps * meshFromBody * nodeShapes[static_cast<std::size_t>(i)][k];
+    for (std::size_t k = 0; k < loads.wall_nodes().size(); ++k) {
+      const auto n = static_cast<std::size_t>(loads.wall_nodes()[k]);
+      xp[n] += eps * mesh_from_body * node_shapes[static_cast<std::size_t>(i)][k];
+      xm[n] -= eps * mesh_from_body * node_shapes[static_cast<std::size_t>(i)][k];
     }
     // Work of the (frozen) face pressures on the fluid volume swept by each wall face.
     double work = 0.0, scale = 0.0;
-    for (int f : loads.wallFaces()) {
-      const double p = pb[static_cast<std::size_t>(f - m.numInteriorFaces())];
-      const double dv = faceSweptVolume(m, f, xm, xp);
+    for (int f : loads.wall_faces()) {
+      const double p = pb[static_cast<std::size_t>(f - m.num_interior_faces())];
+      const double dv = face_swept_volume(m, f, xm, xp);
       work += p * dv;
       scale += std::abs(p * dv);
     }
@@ -119,26 +119,26 @@ TEST_F(SurfaceLoadsTest, RigidModesGiveForceAndMomentComponents) {
   const SurfaceLoads loads(m);
   const BodyAxes a = axes();
   std::vector<std::vector<Vec3>> shapes(4);
-  const Vec3 cgBody = a.bodyFromMesh * a.cgMesh;
-  for (int f : loads.wallFaces()) {
-    const Vec3 arm = a.bodyFromMesh * m.faceCentroid[static_cast<std::size_t>(f)] - cgBody;
+  const Vec3 cg_body = a.body_from_mesh * a.cg_mesh;
+  for (int f : loads.wall_faces()) {
+    const Vec3 arm = a.body_from_mesh * m.face_centroid[static_cast<std::size_t>(f)] - cg_body;
     shapes[0].push_back(Vec3::UnitX());
     shapes[1].push_back(Vec3::UnitZ());
     shapes[2].push_back(Vec3::UnitY().cross(arm));  // pitch about the centroid
     shapes[3].push_back(Vec3::UnitZ().cross(arm));  // yaw
   }
-  const SurfaceLoadResult r = loads.integrate(m, pressureField(m), 1e5, a, shapes);
-  const double sf = r.forceBody.norm(), sm = r.momentBody.norm();
+  const SurfaceLoadResult r = loads.integrate(m, pressure_field(m), 1e5, a, shapes);
+  const double sf = r.force_body.norm(), sm = r.moment_body.norm();
   std::printf("F_B = (%.4f %.4f %.4f) N, M_B = (%.4f %.4f %.4f) N m, Q = %.4f %.4f %.4f %.4f\n",
-              r.forceBody.x(), r.forceBody.y(), r.forceBody.z(), r.momentBody.x(), r.momentBody.y(),
-              r.momentBody.z(), r.generalised[0], r.generalised[1], r.generalised[2],
-              r.generalised[3]);
-  EXPECT_NEAR(r.generalised[0], r.forceBody.x(), 1e-12 * sf);
-  EXPECT_NEAR(r.generalised[1], r.forceBody.z(), 1e-12 * sf);
-  EXPECT_NEAR(r.generalised[2], r.momentBody.y(), 1e-12 * sm);
-  EXPECT_NEAR(r.generalised[3], r.momentBody.z(), 1e-12 * sm);
+              r.force_body.x(), r.force_body.y(), r.force_body.z(), r.moment_body.x(),
+              r.moment_body.y(), r.moment_body.z(), r.generalised[0], r.generalised[1],
+              r.generalised[2], r.generalised[3]);
+  EXPECT_NEAR(r.generalised[0], r.force_body.x(), 1e-12 * sf);
+  EXPECT_NEAR(r.generalised[1], r.force_body.z(), 1e-12 * sf);
+  EXPECT_NEAR(r.generalised[2], r.moment_body.y(), 1e-12 * sm);
+  EXPECT_NEAR(r.generalised[3], r.moment_body.z(), 1e-12 * sm);
   // Body axes: mesh z up is body z down, so the body z force is minus the mesh one.
-  EXPECT_NEAR(r.forceBody.z(), -r.forceMesh.z(), 1e-12 * sf);
+  EXPECT_NEAR(r.force_body.z(), -r.force_mesh.z(), 1e-12 * sf);
   EXPECT_GT(sf, 1.0);
 }
 

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <numbers>
 
+#include <flexflight/cfd/sweep.hpp>
 #include "cfd_test_util.hpp"
-#include "ff/cfd/sweep.hpp"
 
 namespace ff::cfd {
 namespace {
@@ -21,13 +21,13 @@ TEST(CfdSweepTable, CoefficientModelReaderLoadsTheFittedTable) {
     for (double a : {0.0, 2.0, 5.0}) {
       SweepPoint p;
       p.mach = mach;
-      p.alphaDeg = a;
+      p.alpha_deg = a;
       const double s = std::sin(a * std::numbers::pi / 180.0);
       p.result.forces.cf = Vec3(0.3 / mach + 2.5 * s * s, 0.0, 3.0 * mach * s);
       p.result.forces.cm = Vec3(0.0, -7.0 * mach * s, 0.0);
       pts.push_back(p);
     }
-  ASSERT_TRUE(writeSweepTables("table_known", pts, {"a comment line"}));
+  ASSERT_TRUE(write_sweep_tables("table_known", pts, {"a comment line"}));
   const auto table = aero::CoefficientTable::read_csv("table_known_coefficients.csv");
   ASSERT_EQ(table.rows().size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -42,11 +42,11 @@ TEST(CfdSweepTable, CoefficientModelReaderLoadsTheFittedTable) {
   }
   // One angle per Mach number: no model table.
   std::vector<SweepPoint> one{pts[0], pts[3]};
-  EXPECT_FALSE(writeSweepTables("table_one", one));
+  EXPECT_FALSE(write_sweep_tables("table_one", one));
 }
 
 TEST(CfdSweepTable, CoefficientModelReaderLoadsATableFromTheCommand) {
-  const std::string msh = test::meshFromGeo("cone", {{"h", 0.05}}, "sweeptable");
+  const std::string msh = test::mesh_from_geo("cone", {{"h", 0.05}}, "sweeptable");
   std::ofstream("sweep_table.cfg")
       << "mesh = " << msh
       << "\ncfl = 20\ncfl_start = 2\nwrite_vtk = false\nresidual_drop = 4\n"

@@ -23,8 +23,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "ff/cfd/forces.hpp"
-#include "ff/cfd/solver.hpp"
+#include <flexflight/cfd/forces.hpp>
+#include <flexflight/cfd/solver.hpp>
 
 using ff::master::FmuInstance;
 using ff::master::ImportedFmu;
@@ -82,32 +82,32 @@ TEST(FlowCfd, SteadyLoadsEqualTheSolversOwnSteadyResult) {
   cfd::Mesh mesh = cfd::Mesh::read(msh);
   const auto air = ff::atmosphere::Isa1976().at(kAltitude);
   const Eigen::Matrix3d C = Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();
-  const Eigen::Vector3d vAir = C.transpose() * (-kVB);
+  const Eigen::Vector3d v_air = C.transpose() * (-kVB);
   cfd::Vec5 w;
-  w << air.density, vAir.x(), vAir.y(), vAir.z(), air.pressure;
+  w << air.density, v_air.x(), v_air.y(), v_air.z(), air.pressure;
   const cfd::Gas gas;
   cfd::ThreadPool pool(2);
   cfd::BoundaryConditions bc(mesh, gas, w);
-  const cfd::SpatialOptions sp = ff::flow::test::cfdFlowSpatialOptions(mesh, 1);
+  const cfd::SpatialOptions sp = ff::flow::test::cfd_flow_spatial_options(mesh, 1);
   cfd::SolverOptions so;
   so.cfl = 20.0;
-  so.cflStart = 5.0;
-  so.maxIterations = kSteadyIterations;
-  so.residualDrop = 4.0;
+  so.cfl_start = 5.0;
+  so.max_iterations = kSteadyIterations;
+  so.residual_drop = 4.0;
   cfd::Solver solver(static_cast<const cfd::Mesh&>(mesh), gas, bc, sp, so, pool);
   solver.initialise(w);
-  const cfd::SteadyResult r = solver.runSteady();
+  const cfd::SteadyResult r = solver.run_steady();
   cfd::ReferenceValues ref;
-  ref.momentCenter = Eigen::Vector3d(kXcg, 0, 0);
-  const cfd::ForceCoefficients f =
-      cfd::integrateForces(mesh, solver.spatial().boundaryPressure(), air.pressure, 1.0, 0, 0, ref);
+  ref.moment_center = Eigen::Vector3d(kXcg, 0, 0);
+  const cfd::ForceCoefficients f = cfd::integrate_forces(mesh, solver.spatial().boundary_pressure(),
+                                                         air.pressure, 1.0, 0, 0, ref);
   const Eigen::Vector3d Fref = C * f.force, Mref = C * f.moment;
   std::printf("FMU: F_B = (%.5f %.5f %.5f) N, M_B = (%.6f %.6f %.6f) N m, %d iterations\n", F.x(),
               F.y(), F.z(), M.x(), M.y(), M.z(), iterations);
   std::printf(
       "ff_cfd: F_B = (%.5f %.5f %.5f) N, M_B = (%.6f %.6f %.6f) N m, %d iterations, "
       "%.2f orders\n",
-      Fref.x(), Fref.y(), Fref.z(), Mref.x(), Mref.y(), Mref.z(), r.iterations, r.ordersDropped);
+      Fref.x(), Fref.y(), Fref.z(), Mref.x(), Mref.y(), Mref.z(), r.iterations, r.orders_dropped);
   std::printf("relative differences: |dF|/|F| = %.2e, |dM|/|M| = %.2e\n",
               (F - Fref).norm() / Fref.norm(), (M - Mref).norm() / Mref.norm());
   // The two runs solve the same discrete problem on geometry that differs by round-off (the

@@ -39,9 +39,9 @@
 #include <string>
 #include <vector>
 
-#include "ff/cfd/ale.hpp"
-#include "ff/cfd/forces.hpp"
-#include "ff/cfd/solver.hpp"
+#include <flexflight/cfd/ale.hpp>
+#include <flexflight/cfd/forces.hpp>
+#include <flexflight/cfd/solver.hpp>
 
 using ff::master::FmuInstance;
 using ff::master::ImportedFmu;
@@ -124,9 +124,9 @@ struct Steady {
 ff::cfd::SolverOptions steady_options(const Settings& set) {
   ff::cfd::SolverOptions so;
   so.cfl = 20.0;
-  so.cflStart = 5.0;
-  so.maxIterations = set.steady;
-  so.residualDrop = 6.0;
+  so.cfl_start = 5.0;
+  so.max_iterations = set.steady;
+  so.residual_drop = 6.0;
   return so;
 }
 
@@ -138,7 +138,7 @@ Steady steady_cfd(const std::string& msh, const Settings& set) {
   const auto air = ff::atmosphere::Isa1976().at(kAltitude);
   const cfd::Gas gas;
   cfd::ThreadPool pool(2);
-  const cfd::SpatialOptions sp = ff::flow::test::cfdFlowSpatialOptions(mesh, 2);
+  const cfd::SpatialOptions sp = ff::flow::test::cfd_flow_spatial_options(mesh, 2);
   const cfd::SolverOptions so = steady_options(set);
   const double alpha = set.amplitude * kPi / 180;
   cfd::Vec5 w;
@@ -146,20 +146,20 @@ Steady steady_cfd(const std::string& msh, const Settings& set) {
   cfd::BoundaryConditions bc(mesh, gas, w);
   cfd::Solver solver(mesh, gas, bc, sp, so, pool);
   solver.initialise(w);
-  const cfd::SteadyResult r = solver.runSteady();
+  const cfd::SteadyResult r = solver.run_steady();
   Steady out;
-  out.orders = r.ordersDropped;
+  out.orders = r.orders_dropped;
   out.iterations = r.iterations;
-  const double qS = qbar_S(), half = 2.0;
-  const auto& pb = solver.spatial().boundaryPressure();
+  const double q_s = qbar_S(), half = 2.0;
+  const auto& pb = solver.spatial().boundary_pressure();
   double cn = 0, cm = 0, cone = 0, q2 = 0, cx = 0;
   for (const auto& p : mesh.patches) {
     if (p.type != cfd::BcType::SlipWall) continue;
-    for (int i = p.firstFace; i < p.firstFace + p.numFaces; ++i) {
+    for (int i = p.first_face; i < p.first_face + p.num_faces; ++i) {
       const Eigen::Vector3d f =
-          (pb[static_cast<std::size_t>(i - mesh.numInteriorFaces())] - air.pressure) *
-          mesh.faceArea[i] * mesh.faceNormal[i] * (half / qS);
-      const Eigen::Vector3d x = mesh.faceCentroid[i];
+          (pb[static_cast<std::size_t>(i - mesh.num_interior_faces())] - air.pressure) *
+          mesh.face_area[i] * mesh.face_normal[i] * (half / q_s);
+      const Eigen::Vector3d x = mesh.face_centroid[i];
       // Normal force up (+z mesh = -z body); nose-up moment about y (body y = mesh y).
       cn += f.z();
       cm += (x - Eigen::Vector3d(kXcg, 0, 0)).cross(f).y() / kD;
@@ -238,15 +238,15 @@ Dynamic oscillate(const std::string& msh, const Settings& set) {
   const int start = set.steps / 4;
   std::vector<Eigen::Vector3d> rows;
   std::vector<double> m, n;
-  const double qS = qbar_S();
+  const double q_s = qbar_S();
   for (int k = 0; k < start + set.steps; ++k) {
     pitch_state(inst, k * h, amp, w);
     EXPECT_EQ(inst.do_step(k * h, h), fmi2OK);
     if (k < start) continue;
     const double t = (k + 1) * h;  // the loads are those at the end of the step
     rows.emplace_back(1.0, amp * std::sin(w * t), amp * w * std::cos(w * t) * kD / kV);
-    m.push_back(2 * inst.get_real("M_B[2]") / (qS * kD));
-    n.push_back(-2 * inst.get_real("F_B[3]") / qS);
+    m.push_back(2 * inst.get_real("M_B[2]") / (q_s * kD));
+    n.push_back(-2 * inst.get_real("F_B[3]") / q_s);
   }
   out.cm = fit(rows, m);
   out.cn = fit(rows, n);
@@ -263,10 +263,10 @@ Fit plunge_cfd(const std::string& msh, const Settings& set) {
   const auto air = ff::atmosphere::Isa1976().at(kAltitude);
   const cfd::Gas gas;
   cfd::ThreadPool pool(2);
-  const cfd::SpatialOptions sp = ff::flow::test::cfdFlowSpatialOptions(mesh, 2);
+  const cfd::SpatialOptions sp = ff::flow::test::cfd_flow_spatial_options(mesh, 2);
   cfd::SolverOptions so = steady_options(set);
-  so.innerIterations = set.inner;
-  so.innerDrop = 3.0;
+  so.inner_iterations = set.inner;
+  so.inner_drop = 3.0;
   cfd::Vec5 w;
   w << air.density, kV, 0.0, 0.0, air.pressure;
   cfd::BoundaryConditions bc(mesh, gas, w);
@@ -278,29 +278,29 @@ Fit plunge_cfd(const std::string& msh, const Settings& set) {
   {
     std::vector<cfd::Vec3> x = nodes0;
     for (auto& p : x) p.z() += z(0.0);
-    cfd::updateMeshGeometry(mesh, x);
+    cfd::update_mesh_geometry(mesh, x);
   }
   cfd::Solver solver(mesh, gas, bc, sp, so, pool);
-  solver.spatial().updateGeometry();
+  solver.spatial().update_geometry();
   solver.initialise(w);
-  solver.runSteady();
+  solver.run_steady();
   const int start = set.steps / 4;
   std::vector<Eigen::Vector3d> rows;
   std::vector<double> m;
-  const double qS = qbar_S();
+  const double q_s = qbar_S();
   for (int k = 0; k < start + set.steps; ++k) {
     const double t = (k + 1) * dt;
     std::vector<cfd::Vec3> x = nodes0, v(nodes0.size(), cfd::Vec3(0, 0, zdot(t)));
     for (auto& p : x) p.z() += z(t);
-    solver.setNodePositions(std::move(x), std::move(v));
+    solver.set_node_positions(std::move(x), std::move(v));
     solver.advance(dt);
     if (k < start) continue;
     cfd::ReferenceValues ref;
-    ref.momentCenter = Eigen::Vector3d(kXcg, 0, z(t));
-    const cfd::ForceCoefficients f =
-        cfd::integrateForces(mesh, solver.spatial().boundaryPressure(), air.pressure, 1, 0, 0, ref);
+    ref.moment_center = Eigen::Vector3d(kXcg, 0, z(t));
+    const cfd::ForceCoefficients f = cfd::integrate_forces(
+        mesh, solver.spatial().boundary_pressure(), air.pressure, 1, 0, 0, ref);
     rows.emplace_back(1.0, amp * std::sin(om * t), amp * om * std::cos(om * t) * kD / kV);
-    m.push_back(2 * f.moment.y() / (qS * kD));
+    m.push_back(2 * f.moment.y() / (q_s * kD));
   }
   return fit(rows, m);
 }
@@ -346,16 +346,17 @@ TEST(FlowCfdPitch, DampingAgreesWithSteadyStiffnessAndTheStripModel) {
   const double t_steady = seconds_since(t0);
   const auto air = ff::atmosphere::Isa1976().at(kAltitude);
   const double mach = kV / air.speed_of_sound, gamma = 1.4;
-  const auto tm = ff::cfd::test::taylorMaccoll(mach, std::atan(0.5 * kD / kLn), gamma);
+  const auto tm = ff::cfd::test::taylor_maccoll(mach, std::atan(0.5 * kD / kLn), gamma);
   // Taylor-Maccoll: the cone's pressure acts on its projected area, the base area less the cut
   // tip's (a fraction kTip^2).
-  const double cx_tm = (tm.surfacePressure - 1.0) / (0.5 * gamma * mach * mach) * (1 - kTip * kTip);
+  const double cx_tm =
+      (tm.surface_pressure - 1.0) / (0.5 * gamma * mach * mach) * (1 - kTip * kTip);
   std::printf("steady, alpha %.1f deg: %d iterations, residual %.2f orders down\n", set.amplitude,
               st.iterations, st.orders);
   std::printf("  CN_alpha %.4f = cone %.4f + afterbody %.4f, Cm_alpha %.4f (per rad)\n",
               st.CN_alpha, st.CN_cone, st.CN_afterbody, st.Cm_alpha);
   std::printf("  cone CX %.5f, Taylor-Maccoll %.5f (p_c/p_inf %.5f)\n", st.CX_cone, cx_tm,
-              tm.surfacePressure);
+              tm.surface_pressure);
   EXPECT_GE(st.orders, 3.0);  // observed 3.2 (n = 1; 3.2-3.6 over 100-1000 iterations), 4.4 (n = 2)
   EXPECT_NEAR(st.CX_cone, cx_tm, 0.02 * cx_tm);  // observed -1.4 % (n = 1), -0.4 % (n = 2)
   // Slender-body and linear theory: a cone's CN_alpha = 2 (per base area). The Euler value at

@@ -177,9 +177,10 @@ TEST(CfdFreeFlight, FollowsTheCoefficientModelOfTheSteadySweep) {
       m = std::max(m, std::abs(f.cfd.at(name)[i] - f.table.at(name)[i]));
     return m;
   };
-  double dV = 0;
+  double d_v = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
-    dV = std::max(dV, std::abs(f.cfd.at("flow.airspeed")[i] / f.table.at("flow.airspeed")[i] - 1));
+    d_v =
+        std::max(d_v, std::abs(f.cfd.at("flow.airspeed")[i] / f.table.at("flow.airspeed")[i] - 1));
   const double dq = largest("body.omega_B[2]"), dr = largest("body.omega_B[3]");
   const double dtheta = largest("body.euler[2]"), dpsi = largest("body.euler[1]");
   const double dalpha = largest("flow.alpha_total"), dp = largest("body.omega_B[1]");
@@ -195,7 +196,7 @@ TEST(CfdFreeFlight, FollowsTheCoefficientModelOfTheSteadySweep) {
   std::printf(
       "  largest differences: q %.3f, r %.3f rad/s (largest |q| %.3f); theta %.2e, psi "
       "%.2e, alpha_t %.2e rad (alpha0 %.2e); speed %.2e relative; spin %.3f rad/s\n",
-      dq, dr, q_max, dtheta, dpsi, dalpha, alpha0, dV, dp);
+      dq, dr, q_max, dtheta, dpsi, dalpha, alpha0, d_v, dp);
   // Angle between the two body axes (the attitude, whatever the roll angle).
   double daxis = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -217,7 +218,7 @@ TEST(CfdFreeFlight, FollowsTheCoefficientModelOfTheSteadySweep) {
   // here) and, in the CFD run, from the mesh's asymmetric yaw moment (about 30 % of the pitch
   // moment at 1 deg in the sweep, turning with the spin): the axes' bound is wider.
   EXPECT_LT(daxis, 0.25 * alpha0);
-  EXPECT_LT(dV, 5e-4);
+  EXPECT_LT(d_v, 5e-4);
   // The spin changes by the faceted mesh's roll moment; steady (table) and moving-mesh values
   // of it differ by ~ 20 %.
   EXPECT_LT(dp, 0.3 * spin_change + 0.5);

@@ -24,14 +24,14 @@ namespace ssp = ff::ssp;
 
 namespace {
 
-constexpr double kTauA = 0.01, kGA = -0.5, kTauB = 1.0, kGB = 1.0, kStop = 5.0, kGrid = 0.05;
+constexpr double kTauA = 0.01, k_ga = -0.5, kTauB = 1.0, kGB = 1.0, kStop = 5.0, kGrid = 0.05;
 constexpr double kTarget = 1e-4;  // the global tolerance to meet on the grid
 // Input extrapolation order 1: linear inputs over a step, second order in h.
 constexpr int kOrder = 1;
 
 // x(t) = exp(A t) x0 for A = [[-1/ta, ga/ta], [gb/tb, -1/tb]], x0 = (1, 1).
 void reference(double t, double& xa, double& xb) {
-  const double a = -1 / kTauA, b = kGA / kTauA, c = kGB / kTauB, d = -1 / kTauB;
+  const double a = -1 / kTauA, b = k_ga / kTauA, c = kGB / kTauB, d = -1 / kTauB;
   const double tr = a + d, det = a * d - b * c, disc = std::sqrt(tr * tr / 4 - det);
   const double l1 = tr / 2 + disc, l2 = tr / 2 - disc;
   // exp(A t) = (e1 (A - l2 I) - e2 (A - l1 I)) / (l1 - l2)  (Sylvester, distinct real roots)
@@ -68,8 +68,8 @@ struct Outcome {
 Outcome run(double h, const master::StepControlOptions* control) {
   Loop files;
   master::BuildOptions bo;
-  bo.settings = {"a.tau=" + std::to_string(kTauA), "a.g=" + std::to_string(kGA), "a.x0=1",
-                 "b.tau=" + std::to_string(kTauB), "b.g=" + std::to_string(kGB), "b.x0=1"};
+  bo.settings = {"a.tau=" + std::to_string(kTauA), "a.g=" + std::to_string(k_ga), "a.x0=1",
+                 "b.tau=" + std::to_string(kTauB), "b.g=" + std::to_string(kGB),  "b.x0=1"};
   master::CoupledSystem sys = master::build_system(ssp::read_ssd(files.ssd), bo);
   std::unique_ptr<master::CouplingAlgorithm> coupling =
       std::make_unique<master::GaussSeidelCoupling>(master::CouplingOptions{kOrder});

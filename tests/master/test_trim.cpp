@@ -2,9 +2,9 @@
 // 1. Rigid missile, linear coefficients with fin derivatives (TrimAero FMU;
 //    the Flow FMU's coefficient model has no pitch-fin derivative) and the
 //    RigidBody FMU, level flight at 1 g: with q = 0 the moment balance gives
-//    de = -Cma alpha / Cmd, the normal balance qS (CNa - CNd Cma / Cmd) alpha
+//    de = -Cma alpha / Cmd, the normal balance q_s (CNa - CNd Cma / Cmd) alpha
 //    = m g cos(alpha) (solved here by Newton to round-off), the axial one
-//    T = qS CX0 + m g sin(alpha). The trim must match to 1e-6.
+//    T = q_s CX0 + m g sin(alpha). The trim must match to 1e-6.
 // 2. The same system with the fin bounded to +-1 mrad: infeasible, reported.
 // 3. The flexible missile (examples/flexible_missile, strip aerodynamics,
 //    static modal structure, zero drag): body level, vertical velocity and

@@ -12,9 +12,9 @@ using namespace ff::modal;
 
 namespace {
 
-// Closed-form stiffness of a uniform Timoshenko element, Φ = 12 EI/(kGA L²).
-Matrix4 timoshenko_stiffness(double EI, double kGA, double L) {
-  const double phi = 12 * EI / (kGA * L * L);
+// Closed-form stiffness of a uniform Timoshenko element, Φ = 12 EI/(k_ga L²).
+Matrix4 timoshenko_stiffness(double EI, double k_ga, double L) {
+  const double phi = 12 * EI / (k_ga * L * L);
   Matrix4 k;
   k << 12, 6 * L, -12, 6 * L,                               //
       6 * L, (4 + phi) * L * L, -6 * L, (2 - phi) * L * L,  //

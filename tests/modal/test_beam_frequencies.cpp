@@ -31,11 +31,11 @@ Section plain_section() {
 
 // Lowest root ω² of (ρAω² − κGA k²)(ρIω² − EI k² − κGA) = (κGA k)², k = nπ/L.
 double simply_supported_timoshenko(const SolidRod& rod, double L, int n) {
-  const double k = n * std::numbers::pi / L, kGA = rod.kappa() * rod.G() * rod.A();
-  const double rA = rod.rho * rod.A(), rI = rod.rho * rod.I(), EI = rod.E * rod.I();
+  const double k = n * std::numbers::pi / L, k_ga = rod.kappa() * rod.G() * rod.A();
+  const double rho_A = rod.rho * rod.A(), rho_I = rod.rho * rod.I(), EI = rod.E * rod.I();
   // a w⁴ + b w² + c = 0 in w² = ω².
-  const double a = rA * rI, b = -(rA * (EI * k * k + kGA) + rI * kGA * k * k),
-               c = kGA * k * k * (EI * k * k + kGA) - kGA * kGA * k * k;
+  const double a = rho_A * rho_I, b = -(rho_A * (EI * k * k + k_ga) + rho_I * k_ga * k * k),
+               c = k_ga * k * k * (EI * k * k + k_ga) - k_ga * k_ga * k * k;
   return std::sqrt((-b - std::sqrt(b * b - 4 * a * c)) / (2 * a));
 }
 

@@ -101,10 +101,10 @@ TEST(ModalFmu, StaticResponseIsKInverseQ) {
   inst.set_boolean(inst.vr("static"), true);
   inst.set_integer(inst.vr("n_modes"), 12);
   initialize(inst);
-  std::vector<double> Q(N), dQ(N);
+  std::vector<double> Q(N), d_q(N);
   for (int i = 0; i < N; ++i) {
     Q[static_cast<std::size_t>(i)] = 100.0 * std::sin(1.0 + i);
-    dQ[static_cast<std::size_t>(i)] = 40.0 * std::cos(2.0 + i);
+    d_q[static_cast<std::size_t>(i)] = 40.0 * std::cos(2.0 + i);
     inst.set_real(at("modal.Q", i + 1), Q[static_cast<std::size_t>(i)]);
   }
   double worst = 0.0;
@@ -117,15 +117,15 @@ TEST(ModalFmu, StaticResponseIsKInverseQ) {
         continue;
       }
       const double K = shipped().modes[k].stiffness();
-      const double ref = (Q[k] + dQ[k] * h) / K;
+      const double ref = (Q[k] + d_q[k] * h) / K;
       worst = std::max(worst, std::abs(q - ref) / std::abs(ref));
-      EXPECT_NEAR(inst.get_real(at("modal.qdot", i + 1)), h > 0 ? dQ[k] / K : 0.0,
-                  1e-14 * std::abs(dQ[k] / K));
+      EXPECT_NEAR(inst.get_real(at("modal.qdot", i + 1)), h > 0 ? d_q[k] / K : 0.0,
+                  1e-14 * std::abs(d_q[k] / K));
     }
   };
   check(0.0);  // direct feedthrough before any step
   for (int i = 0; i < N; ++i)
-    set_derivative(inst, at("modal.Q", i + 1), dQ[static_cast<std::size_t>(i)]);
+    set_derivative(inst, at("modal.Q", i + 1), d_q[static_cast<std::size_t>(i)]);
   inst.do_step(0.0, 0.01);
   check(0.01);  // the input as interpolated to the step's end
   std::printf("[measured] Modal FMU static: max |q - K^-1 Q| / |K^-1 Q| = %.2e (tolerance 1e-15)\n",

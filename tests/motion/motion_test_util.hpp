@@ -8,11 +8,11 @@
 
 #include <unistd.h>
 
-#include "ff/cfd/mesh.hpp"
+#include <flexflight/cfd/mesh.hpp>
 
 namespace ff::motion::test {
 
-inline std::string envVar(const char* name) {
+inline std::string env_var(const char* name) {
   const char* v = std::getenv(name);
   if (v == nullptr)
     throw std::runtime_error(std::string("environment variable ") + name + " unset");
@@ -21,8 +21,8 @@ inline std::string envVar(const char* name) {
 
 /// gmsh -3 tests/motion/geo/<geo>.geo with `-setnumber <key> <value>`; returns the mesh read
 /// without reordering (node and cell numbers as gmsh wrote them).
-inline ff::cfd::Mesh meshFromGeo(const std::string& geo, const std::string& key, double value) {
-  const std::string src = envVar("FF_SOURCE_DIR") + "/tests/motion/geo/" + geo + ".geo";
+inline ff::cfd::Mesh mesh_from_geo(const std::string& geo, const std::string& key, double value) {
+  const std::string src = env_var("FF_SOURCE_DIR") + "/tests/motion/geo/" + geo + ".geo";
   std::ostringstream name;
   name << geo << '_' << key << value << ".msh";
   const std::string out = (std::filesystem::current_path() / name.str()).string();
@@ -33,7 +33,7 @@ inline ff::cfd::Mesh meshFromGeo(const std::string& geo, const std::string& key,
   // reads that one, and then renames it into place for later runs (atomic).
   const std::string own = out + "." + std::to_string(::getpid());
   std::ostringstream cmd;
-  cmd << '"' << envVar("FF_GMSH") << "\" -3 \"" << src << "\" -format msh41 -setnumber " << key
+  cmd << '"' << env_var("FF_GMSH") << "\" -3 \"" << src << "\" -format msh41 -setnumber " << key
       << ' ' << value << " -o \"" << own << ".tmp\" > \"" << own << ".log\" 2>&1";
   if (std::system(cmd.str().c_str()) != 0) throw std::runtime_error("gmsh failed: " + cmd.str());
   ff::cfd::Mesh mesh = ff::cfd::Mesh::read(own + ".tmp", options);

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "ff/motion/elastic_deformer.hpp"
-#include "ff/motion/mesh_validity.hpp"
-#include "ff/motion/modal_surface.hpp"
+#include <flexflight/motion/elastic_deformer.hpp>
+#include <flexflight/motion/mesh_validity.hpp>
+#include <flexflight/motion/modal_surface.hpp>
 #include "motion_test_util.hpp"
 
 namespace ff::motion {
@@ -19,7 +19,7 @@ namespace {
 std::size_t at(int i) { return static_cast<std::size_t>(i); }
 
 // Two modes on 11 stations over 1 m: pitch bending (tz, ry = dtz/ds) and a yaw/torsion mix.
-ff::modal::ModalData writeAndReadModes() {
+ff::modal::ModalData write_and_read_modes() {
   ff::modal::ModalData data;
   data.title = "motion test";
   const int n = 11;
@@ -44,7 +44,7 @@ ff::modal::ModalData writeAndReadModes() {
 }
 
 TEST(ModalSurface, ReproducesModalSumAtTheBeamNodes) {
-  const ff::modal::ModalData data = writeAndReadModes();
+  const ff::modal::ModalData data = write_and_read_modes();
   // Points at every beam station: on the axis and with arms in the section.
   std::vector<Vec3> points;
   std::vector<std::size_t> node;
@@ -83,74 +83,75 @@ TEST(ModalSurface, ReproducesModalSumAtTheBeamNodes) {
 class SlenderBody : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    mesh_ = new ff::cfd::Mesh(test::meshFromGeo("slender_body", "s", 1.0));
+    mesh_ = new ff::cfd::Mesh(test::mesh_from_geo("slender_body", "s", 1.0));
   }
   static void TearDownTestSuite() { delete mesh_; }
   static ff::cfd::Mesh* mesh_;
   static BodyPlacement placement() {  // mesh x aft from the nose, z up
     BodyPlacement b;
-    b.bodyFromMesh = Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();
+    b.body_from_mesh = Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();
     return b;
   }
 };
 ff::cfd::Mesh* SlenderBody::mesh_ = nullptr;
 
 TEST_F(SlenderBody, BendingOfAFewMillimetresStaysValid) {
-  const ff::modal::ModalData data = writeAndReadModes();
+  const ff::modal::ModalData data = write_and_read_modes();
   ElasticDeformer d(*mesh_, placement(), &data);
   Eigen::VectorXd q(2), qdot(2);
   q << 0.0045, 0.0;  // 3 mm at the nose and base, -1.5 mm in the middle
   qdot << 0.5, 0.0;
-  const DeformedMesh& out = d.deformModal(q, qdot);
+  const DeformedMesh& out = d.deform_modal(q, qdot);
   const MeshValidity validity(*mesh_, mesh_->nodes);
   const CellQuality worst = validity.worst(out.nodes);
   std::printf(
       "bending: wall displacement up to %.3g mm, alpha %.3g, worst cell %d keeps %.3f of "
       "its smallest corner Jacobian\n",
-      1e3 * out.maxWallDisplacement, out.alpha, worst.cell, worst.minRatio);
-  EXPECT_NEAR(out.maxWallDisplacement, 0.003, 3e-4);
-  EXPECT_GT(worst.minRatio, 0.5);
+      1e3 * out.max_wall_displacement, out.alpha, worst.cell, worst.min_ratio);
+  EXPECT_NEAR(out.max_wall_displacement, 0.003, 3e-4);
+  EXPECT_GT(worst.min_ratio, 0.5);
 }
 
 TEST_F(SlenderBody, ExcessiveBendingIsRefusedNamingTheCell) {
-  const ff::modal::ModalData data = writeAndReadModes();
+  const ff::modal::ModalData data = write_and_read_modes();
   ElasticDeformer d(*mesh_, placement(), &data);
   Eigen::VectorXd q(2), qdot = Eigen::VectorXd::Zero(2);
   q << 0.6, 0.0;  // 0.4 m deflection of a 0.1 m body, 2.4 rad section rotations
   try {
-    d.deformModal(q, qdot);
+    d.deform_modal(q, qdot);
     FAIL() << "excessive bending accepted";
   } catch (const MeshMotionError& e) {
     std::printf("refused: %s\n", e.what());
     EXPECT_GE(e.cell(), 0);
-    EXPECT_LT(e.cell(), mesh_->numCells());
-    EXPECT_EQ(e.element(), mesh_->elementTag[at(e.cell())]);
+    EXPECT_LT(e.cell(), mesh_->num_cells());
+    EXPECT_EQ(e.element(), mesh_->element_tag[at(e.cell())]);
     EXPECT_NE(std::string(e.what()).find("cell " + std::to_string(e.cell())), std::string::npos);
   }
 }
 
 TEST(MeshValidity, SeesAnInvertedCellOfEveryType) {
-  const ff::cfd::Mesh mesh = test::meshFromGeo("hybrid_cells", "h", 0.25);
+  const ff::cfd::Mesh mesh = test::mesh_from_geo("hybrid_cells", "h", 0.25);
   const MeshValidity validity(mesh, mesh.nodes);
-  EXPECT_NEAR(validity.worst(mesh.nodes).minRatio, 1.0, 1e-12);
+  EXPECT_NEAR(validity.worst(mesh.nodes).min_ratio, 1.0, 1e-12);
   for (const auto type : {ff::cfd::CellType::Tet, ff::cfd::CellType::Pyramid,
                           ff::cfd::CellType::Prism, ff::cfd::CellType::Hex}) {
     int cell = -1;
-    for (int c = 0; c < mesh.numCells() && cell < 0; ++c)
-      if (mesh.cellType[at(c)] == type) cell = c;
+    for (int c = 0; c < mesh.num_cells() && cell < 0; ++c)
+      if (mesh.cell_type[at(c)] == type) cell = c;
     ASSERT_GE(cell, 0);
     // Push the cell's first node through the cell, past its centroid.
-    const auto node = at(mesh.cellNodes[at(mesh.cellNodeStart[at(cell)])]);
+    const auto node = at(mesh.cell_nodes[at(mesh.cell_node_start[at(cell)])]);
     std::vector<Vec3> x = mesh.nodes;
     x[node] += 1.6 * (mesh.centroid[at(cell)] - x[node]);
     try {
       validity.require(x);
       FAIL() << "inverted cell accepted";
     } catch (const MeshMotionError& e) {
-      bool hasNode = false;
-      for (int k = mesh.cellNodeStart[at(e.cell())]; k < mesh.cellNodeStart[at(e.cell()) + 1]; ++k)
-        hasNode = hasNode || at(mesh.cellNodes[at(k)]) == node;
-      EXPECT_TRUE(hasNode) << e.what();
+      bool has_node = false;
+      for (int k = mesh.cell_node_start[at(e.cell())]; k < mesh.cell_node_start[at(e.cell()) + 1];
+           ++k)
+        has_node = has_node || at(mesh.cell_nodes[at(k)]) == node;
+      EXPECT_TRUE(has_node) << e.what();
       std::printf("%s\n", e.what());
     }
   }

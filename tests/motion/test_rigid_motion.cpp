@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstddef>
 
-#include "ff/cfd/mesh_geometry.hpp"
-#include "ff/motion/rigid_motion.hpp"
+#include <flexflight/cfd/mesh_geometry.hpp>
+#include <flexflight/motion/rigid_motion.hpp>
 #include "motion_test_util.hpp"
 
 namespace ff::motion {
@@ -15,7 +15,7 @@ namespace {
 
 std::size_t at(int i) { return static_cast<std::size_t>(i); }
 
-RigidPose somePose(double t) {
+RigidPose some_pose(double t) {
   RigidPose p;
   p.r_I = Vec3(120.0 + 300.0 * t, -4.0 + 2.0 * t, -800.0 + 10.0 * t);
   p.v_I = Vec3(300.0, 2.0, 10.0);
@@ -30,14 +30,14 @@ RigidPose somePose(double t) {
 class RigidMotionTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    mesh_ = new ff::cfd::Mesh(test::meshFromGeo("slender_body", "s", 2.0));
+    mesh_ = new ff::cfd::Mesh(test::mesh_from_geo("slender_body", "s", 2.0));
   }
   static void TearDownTestSuite() { delete mesh_; }
   static ff::cfd::Mesh* mesh_;
   BodyPlacement placement() const {
     BodyPlacement b;
-    b.bodyFromMesh = Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();
-    b.cgMesh = Vec3(0.55, 0.0, 0.0);
+    b.body_from_mesh = Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();
+    b.cg_mesh = Vec3(0.55, 0.0, 0.0);
     return b;
   }
 };
@@ -47,48 +47,48 @@ TEST_F(RigidMotionTest, PreservesEdgesAndVolumesAndMatchesEq1) {
   const ff::cfd::Mesh& m = *mesh_;
   const RigidMotion motion(placement());
   std::vector<Vec3> r0, v0, r, v;
-  const RigidPose p0 = somePose(0.0), p1 = somePose(0.013);
+  const RigidPose p0 = some_pose(0.0), p1 = some_pose(0.013);
   motion.place(p0, m.nodes, nullptr, r0, v0);
   motion.place(p1, m.nodes, nullptr, r, v);
   const double scale = p1.r_I.norm();
   // Eq. 1-2 node by node, incrementally from the placement at p0.
-  const Mat3 t = bodyToInertial(p1.quat) * bodyToInertial(p0.quat).transpose();
-  double eqErr = 0.0;
+  const Mat3 t = body_to_inertial(p1.quat) * body_to_inertial(p0.quat).transpose();
+  double eq_err = 0.0;
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
     const Vec3 eq = r0[i] + (p1.r_I - p0.r_I) + (t - Mat3::Identity()) * (r0[i] - p0.r_I);
-    eqErr = std::max(eqErr, (eq - r[i]).norm());
+    eq_err = std::max(eq_err, (eq - r[i]).norm());
   }
-  EXPECT_LT(eqErr, 1e-13 * scale);
+  EXPECT_LT(eq_err, 1e-13 * scale);
   // Edges of every face and every cell volume.
-  double edgeErr = 0.0, volErr = 0.0;
-  for (int f = 0; f < m.numFaces(); ++f) {
-    const int b = m.faceNodeStart[at(f)], e = m.faceNodeStart[at(f) + 1];
+  double edge_err = 0.0, vol_err = 0.0;
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const int b = m.face_node_start[at(f)], e = m.face_node_start[at(f) + 1];
     for (int k = b; k < e; ++k) {
-      const auto i = at(m.faceNodes[at(k)]), j = at(m.faceNodes[at(k + 1 < e ? k + 1 : b)]);
+      const auto i = at(m.face_nodes[at(k)]), j = at(m.face_nodes[at(k + 1 < e ? k + 1 : b)]);
       const double l0 = (m.nodes[i] - m.nodes[j]).norm(), l1 = (r[i] - r[j]).norm();
-      edgeErr = std::max(edgeErr, std::abs(l1 - l0) / l0);
+      edge_err = std::max(edge_err, std::abs(l1 - l0) / l0);
     }
   }
-  for (int c = 0; c < m.numCells(); ++c) {
+  for (int c = 0; c < m.num_cells(); ++c) {
     std::vector<Vec3> x;
-    for (int k = m.cellNodeStart[at(c)]; k < m.cellNodeStart[at(c) + 1]; ++k)
-      x.push_back(r[at(m.cellNodes[at(k)])]);
-    const double vol = ff::cfd::cellGeometry(m.cellType[at(c)], x).volume;
-    volErr = std::max(volErr, std::abs(vol - m.volume[at(c)]) / m.volume[at(c)]);
+    for (int k = m.cell_node_start[at(c)]; k < m.cell_node_start[at(c) + 1]; ++k)
+      x.push_back(r[at(m.cell_nodes[at(k)])]);
+    const double vol = ff::cfd::cell_geometry(m.cell_type[at(c)], x).volume;
+    vol_err = std::max(vol_err, std::abs(vol - m.volume[at(c)]) / m.volume[at(c)]);
   }
   // Positions are ~1e3 m from the origin, edges ~1e-2 m: round-off of |r| ~ 1e-13 m.
-  RecordProperty("edge_rel_err", std::to_string(edgeErr));
-  RecordProperty("volume_rel_err", std::to_string(volErr));
-  std::printf("Eq.1-2 max node error %.3g m; edge length rel. error %.3g; volume %.3g\n", eqErr,
-              edgeErr, volErr);
-  EXPECT_LT(edgeErr, 1e-9);
-  EXPECT_LT(volErr, 1e-8);
+  RecordProperty("edge_rel_err", std::to_string(edge_err));
+  RecordProperty("volume_rel_err", std::to_string(vol_err));
+  std::printf("Eq.1-2 max node error %.3g m; edge length rel. error %.3g; volume %.3g\n", eq_err,
+              edge_err, vol_err);
+  EXPECT_LT(edge_err, 1e-9);
+  EXPECT_LT(vol_err, 1e-8);
 }
 
 TEST_F(RigidMotionTest, VelocityIsTheRateOfThePositions) {
   const ff::cfd::Mesh& m = *mesh_;
   const RigidMotion motion(placement());
-  const RigidPose p = somePose(0.0);
+  const RigidPose p = some_pose(0.0);
   // Pose a step h later: r_cg + v h, attitude rotated by omega_B h in body axes.
   const double h = 1e-6;
   RigidPose ph = p;

@@ -54,18 +54,18 @@ void StripModel::build_body_strips(int n) {
     const double a = cuts[i - 1], b = cuts[i];
     const double mid = 0.5 * (a + b);
     const double ra = body_.radius(a + tiny), rb = body_.radius(b - tiny);
-    const double dS = area(rb) - area(ra);
-    if (std::abs(dS) < 1e-14 * ref_.area) continue;  // cylinder: no slender-body load
-    // Centre of dS/dx over the strip (r linear, so x r is quadratic: 2-point Gauss is exact).
+    const double d_s = area(rb) - area(ra);
+    if (std::abs(d_s) < 1e-14 * ref_.area) continue;  // cylinder: no slender-body load
+    // Centre of d_s/dx over the strip (r linear, so x r is quadratic: 2-point Gauss is exact).
     const double slope = (rb - ra) / (b - a);
     const double h = 0.5 * (b - a) / std::sqrt(3.0);
     auto xr = [&](double x) { return x * (ra + slope * (x - a)); };
     const double int_xr = 0.5 * (b - a) * (xr(mid - h) + xr(mid + h));
     Strip s;
     s.kind = Strip::Kind::Body;
-    s.station = 2.0 * std::numbers::pi * slope * int_xr / dS;
+    s.station = 2.0 * std::numbers::pi * slope * int_xr / d_s;
     s.position = {ref_.x_cg - s.station, 0.0, 0.0};
-    s.weight = 2.0 * dS / ref_.area;
+    s.weight = 2.0 * d_s / ref_.area;
     strips_.push_back(s);
   }
 }
@@ -109,9 +109,9 @@ StripLoads StripModel::compute(const FlightCondition& fc, const StripElastic* el
   out.strip_force.assign(strips_.size(), Eigen::Vector3d::Zero());
   const double V = fc.speed;
   if (!(V > 0)) return out;
-  const Eigen::Vector3d& vB = fc.v_B;
+  const Eigen::Vector3d& v_b = fc.v_B;
   const double qbar = fc.qbar;
-  const double sin2 = (vB.y() * vB.y() + vB.z() * vB.z()) / (V * V);
+  const double sin2 = (v_b.y() * v_b.y() + v_b.z() * v_b.z()) / (V * V);
   const AeroCoefficients drag = drag_.at(fc.mach);
   out.F_B.x() = -qbar * ref_.area * (drag.CX0 + drag.CX2 * sin2);
 
@@ -123,14 +123,14 @@ StripLoads StripModel::compute(const FlightCondition& fc, const StripElastic* el
     const Strip& s = strips_[i];
     Eigen::Vector3d r = s.position;
     if (s.kind == Strip::Kind::Fin) r.x() = ref_.x_cg - (s.leading_edge + chord_fraction * s.chord);
-    Eigen::Vector3d c = vB + fc.omega_B.cross(r);
+    Eigen::Vector3d c = v_b + fc.omega_B.cross(r);
     if (elastic != nullptr && !elastic->velocity.empty()) {
       c.y() += elastic->velocity[i].x();
       c.z() += elastic->velocity[i].y();
     }
     if (elastic != nullptr && !elastic->rotation.empty()) {
       const Eigen::Vector3d theta(0.0, elastic->rotation[i].x(), elastic->rotation[i].y());
-      c -= theta.cross(vB);
+      c -= theta.cross(v_b);
     }
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     if (s.kind == Strip::Kind::Body) {

@@ -29,12 +29,12 @@ constexpr std::array<double, 13> mol_weight_ratio{1.000000, 0.999996, 0.999989, 
                                                   0.999909, 0.999870, 0.999829, 0.999786, 0.999741,
                                                   0.999694, 0.999641, 0.999579};
 
-constexpr double gMR = Isa1976::g0 * Isa1976::M0 / Isa1976::R_star;
+constexpr double g0_M0_over_R = Isa1976::g0 * Isa1976::M0 / Isa1976::R_star;
 
-// Pressure at dH above a layer's base (T_M, p) with gradient L.
-double layer_pressure(double T_M_base, double p_base, double L, double dH) {
-  if (L == 0.0) return p_base * std::exp(-gMR * dH / T_M_base);
-  return p_base * std::pow(T_M_base / (T_M_base + L * dH), gMR / L);
+// Pressure at a height delta_H above a layer's base (T_M, p) with gradient L.
+double layer_pressure(double T_M_base, double p_base, double L, double delta_H) {
+  if (L == 0.0) return p_base * std::exp(-g0_M0_over_R * delta_H / T_M_base);
+  return p_base * std::pow(T_M_base / (T_M_base + L * delta_H), g0_M0_over_R / L);
 }
 
 double ratio_m_m0(double z) {
@@ -50,10 +50,10 @@ double ratio_m_m0(double z) {
 Isa1976::Isa1976() {
   bases_[0] = {T0, p0};
   for (std::size_t i = 1; i < layers.size(); ++i) {
-    const double dH = layers[i].H_base - layers[i - 1].H_base;
+    const double delta_H = layers[i].H_base - layers[i - 1].H_base;
     const double L = layers[i - 1].lapse;
-    bases_[i] = {bases_[i - 1].T_M + L * dH,
-                 layer_pressure(bases_[i - 1].T_M, bases_[i - 1].p, L, dH)};
+    bases_[i] = {bases_[i - 1].T_M + L * delta_H,
+                 layer_pressure(bases_[i - 1].T_M, bases_[i - 1].p, L, delta_H)};
   }
 }
 
@@ -70,9 +70,9 @@ AtmosphereState Isa1976::at(double z) const {
   const double H = geopotential(z);
   std::size_t i = layers.size() - 1;
   while (i > 0 && H < layers[i].H_base) --i;
-  const double dH = H - layers[i].H_base;
-  const double T_M = bases_[i].T_M + layers[i].lapse * dH;
-  const double p = layer_pressure(bases_[i].T_M, bases_[i].p, layers[i].lapse, dH);
+  const double delta_H = H - layers[i].H_base;
+  const double T_M = bases_[i].T_M + layers[i].lapse * delta_H;
+  const double p = layer_pressure(bases_[i].T_M, bases_[i].p, layers[i].lapse, delta_H);
   AtmosphereState s;
   s.geopotential_height = H;
   s.temperature = T_M * ratio_m_m0(z);

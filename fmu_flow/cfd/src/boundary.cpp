@@ -1,4 +1,4 @@
-#include "ff/cfd/boundary.hpp"
+#include <flexflight/cfd/boundary.hpp>
 
 #include <cmath>
 
@@ -6,26 +6,26 @@ namespace ff::cfd {
 
 BoundaryConditions::BoundaryConditions(const Mesh& mesh, const Gas& gas, const Vec5& freestream)
     : mesh_(mesh), gas_(gas), freestream_(freestream) {
-  type_.resize(static_cast<std::size_t>(mesh.numBoundaryFaces()));
-  for (int b = 0; b < mesh.numBoundaryFaces(); ++b)
+  type_.resize(static_cast<std::size_t>(mesh.num_boundary_faces()));
+  for (int b = 0; b < mesh.num_boundary_faces(); ++b)
     type_[b] =
-        mesh.patches[static_cast<std::size_t>(mesh.facePatch[mesh.numInteriorFaces() + b])].type;
-  setFreestream(freestream);
+        mesh.patches[static_cast<std::size_t>(mesh.face_patch[mesh.num_interior_faces() + b])].type;
+  set_freestream(freestream);
 }
 
-void BoundaryConditions::setFreestream(const Vec5& freestream) {
+void BoundaryConditions::set_freestream(const Vec5& freestream) {
   freestream_ = freestream;
-  external_.assign(static_cast<std::size_t>(mesh_.numBoundaryFaces()), freestream);
+  external_.assign(static_cast<std::size_t>(mesh_.num_boundary_faces()), freestream);
 }
 
-void BoundaryConditions::setPatchState(int patch, const std::function<Vec5(const Vec3&)>& state) {
+void BoundaryConditions::set_patch_state(int patch, const std::function<Vec5(const Vec3&)>& state) {
   const Patch& p = mesh_.patches.at(static_cast<std::size_t>(patch));
-  for (int f = p.firstFace; f < p.firstFace + p.numFaces; ++f)
-    external_[f - mesh_.numInteriorFaces()] = state(mesh_.faceCentroid[f]);
+  for (int f = p.first_face; f < p.first_face + p.num_faces; ++f)
+    external_[f - mesh_.num_interior_faces()] = state(mesh_.face_centroid[f]);
 }
 
 Vec5 BoundaryConditions::ghost(int b, const Vec5& inside, double vgn) const {
-  const Vec3& n = mesh_.faceNormal[mesh_.numInteriorFaces() + b];
+  const Vec3& n = mesh_.face_normal[mesh_.num_interior_faces() + b];
   switch (type_[b]) {
     case BcType::SlipWall:
     case BcType::Symmetry: {
@@ -46,9 +46,9 @@ Vec5 BoundaryConditions::ghost(int b, const Vec5& inside, double vgn) const {
   return inside;
 }
 
-Vec5 BoundaryConditions::faceState(int b, const Vec5& inside, double vgn) const {
+Vec5 BoundaryConditions::face_state(int b, const Vec5& inside, double vgn) const {
   if (type_[b] == BcType::SlipWall || type_[b] == BcType::Symmetry) {
-    const Vec3& n = mesh_.faceNormal[mesh_.numInteriorFaces() + b];
+    const Vec3& n = mesh_.face_normal[mesh_.num_interior_faces() + b];
     Vec5 w = inside;
     const double vn = inside[1] * n[0] + inside[2] * n[1] + inside[3] * n[2] - vgn;
     w[1] -= vn * n[0];
@@ -63,27 +63,27 @@ Vec5 BoundaryConditions::farfield(const Vec5& in, const Vec5& out, const Vec3& n
                                   double vgn) const {
   const double g = gas_.gamma;
   // Normal velocities relative to the face.
-  const double vnIn = in[1] * n[0] + in[2] * n[1] + in[3] * n[2] - vgn;
-  const double vnOut = out[1] * n[0] + out[2] * n[1] + out[3] * n[2] - vgn;
-  const double cIn = gas_.soundSpeed(in), cOut = gas_.soundSpeed(out);
+  const double vn_in = in[1] * n[0] + in[2] * n[1] + in[3] * n[2] - vgn;
+  const double vn_out = out[1] * n[0] + out[2] * n[1] + out[3] * n[2] - vgn;
+  const double c_in = gas_.sound_speed(in), c_out = gas_.sound_speed(out);
   // Supersonic: all characteristics from one side.
-  if (vnOut <= -cOut) return out;
-  if (vnIn >= cIn) return in;
+  if (vn_out <= -c_out) return out;
+  if (vn_in >= c_in) return in;
   // Subsonic: Riemann invariants normal to the face.
-  const double rPlus = vnIn + 2.0 * cIn / (g - 1.0);
-  const double rMinus = vnOut - 2.0 * cOut / (g - 1.0);
-  const double vnRel = 0.5 * (rPlus + rMinus);
-  const double vn = vgn != 0.0 ? vnRel + vgn : vnRel;  // absolute normal velocity
-  const double c = 0.25 * (g - 1.0) * (rPlus - rMinus);
-  const Vec5& up = vnRel < 0.0 ? out : in;  // tangential velocity and entropy from upstream
+  const double r_plus = vn_in + 2.0 * c_in / (g - 1.0);
+  const double r_minus = vn_out - 2.0 * c_out / (g - 1.0);
+  const double vn_rel = 0.5 * (r_plus + r_minus);
+  const double vn = vgn != 0.0 ? vn_rel + vgn : vn_rel;  // absolute normal velocity
+  const double c = 0.25 * (g - 1.0) * (r_plus - r_minus);
+  const Vec5& up = vn_rel < 0.0 ? out : in;  // tangential velocity and entropy from upstream
   const double entropy = up[4] / std::pow(up[0], g);
   const double rho = std::pow(c * c / (g * entropy), 1.0 / (g - 1.0));
-  const double vnUp = up[1] * n[0] + up[2] * n[1] + up[3] * n[2];
+  const double vn_up = up[1] * n[0] + up[2] * n[1] + up[3] * n[2];
   Vec5 w;
   w[0] = rho;
-  w[1] = up[1] + (vn - vnUp) * n[0];
-  w[2] = up[2] + (vn - vnUp) * n[1];
-  w[3] = up[3] + (vn - vnUp) * n[2];
+  w[1] = up[1] + (vn - vn_up) * n[0];
+  w[2] = up[2] + (vn - vn_up) * n[1];
+  w[3] = up[3] + (vn - vn_up) * n[2];
   w[4] = rho * c * c / g;
   return w;
 }

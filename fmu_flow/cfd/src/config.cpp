@@ -1,4 +1,4 @@
-#include "ff/cfd/config.hpp"
+#include <flexflight/cfd/config.hpp>
 
 #include <fstream>
 #include <sstream>
@@ -14,18 +14,18 @@ std::string trim(const std::string& s) {
 }
 }  // namespace
 
-Config Config::fromFile(const std::filesystem::path& path) {
+Config Config::from_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("config: cannot open " + path.string());
   std::stringstream ss;
   ss << in.rdbuf();
-  return fromString(ss.str(),
-                    path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+  return from_string(ss.str(),
+                     path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
 }
 
-Config Config::fromString(const std::string& text, const std::filesystem::path& baseDir) {
+Config Config::from_string(const std::string& text, const std::filesystem::path& base_dir) {
   Config c;
-  c.baseDir_ = baseDir;
+  c.base_dir_ = base_dir;
   std::istringstream in(text);
   std::string line;
   int number = 0;
@@ -104,7 +104,7 @@ std::vector<double> Config::numbers(const std::string& key) const {
   return out;
 }
 
-std::map<std::string, std::string> Config::withPrefix(const std::string& prefix) const {
+std::map<std::string, std::string> Config::with_prefix(const std::string& prefix) const {
   std::map<std::string, std::string> out;
   for (const auto& [k, v] : values_)
     if (k.compare(0, prefix.size(), prefix) == 0) {
@@ -116,10 +116,10 @@ std::map<std::string, std::string> Config::withPrefix(const std::string& prefix)
 
 std::filesystem::path Config::path(const std::string& key) const {
   std::filesystem::path p = text(key);
-  return p.is_absolute() ? p : baseDir_ / p;
+  return p.is_absolute() ? p : base_dir_ / p;
 }
 
-void Config::checkAllUsed() const {
+void Config::check_all_used() const {
   for (const auto& [k, v] : values_)
     if (used_.count(k) == 0) throw std::runtime_error("config: unknown key '" + k + "'");
 }

@@ -1,4 +1,4 @@
-#include "ff/cfd/limiter.hpp"
+#include <flexflight/cfd/limiter.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -6,15 +6,15 @@
 namespace ff::cfd {
 
 VenkatakrishnanLimiter::VenkatakrishnanLimiter(const Mesh& mesh, double k, const Vec5& scale,
-                                               double refLength)
-    : mesh_(mesh), k_(k), refLength_(refLength), scale_(scale) {
-  updateGeometry();
+                                               double ref_length)
+    : mesh_(mesh), k_(k), ref_length_(ref_length), scale_(scale) {
+  update_geometry();
 }
 
-void VenkatakrishnanLimiter::updateGeometry() {
-  eps2_.resize(static_cast<std::size_t>(mesh_.numCells()));
-  for (int c = 0; c < mesh_.numCells(); ++c) {
-    const double h = std::cbrt(mesh_.volume[c]) / refLength_;
+void VenkatakrishnanLimiter::update_geometry() {
+  eps2_.resize(static_cast<std::size_t>(mesh_.num_cells()));
+  for (int c = 0; c < mesh_.num_cells(); ++c) {
+    const double h = std::cbrt(mesh_.volume[c]) / ref_length_;
     const double kh3 = std::pow(k_ * h, 3.0);
     eps2_[c] = kh3 * scale_.cwiseProduct(scale_);
   }
@@ -25,22 +25,22 @@ void VenkatakrishnanLimiter::compute(const StateField& w, const StateField& wb,
                                      ThreadPool& pool) const {
   const Mesh& m = mesh_;
   phi.resize(w.size());
-  const int ni = m.numInteriorFaces();
-  pool.parallelFor(m.numCells(), [&](int begin, int end, int) {
+  const int ni = m.num_interior_faces();
+  pool.parallel_for(m.num_cells(), [&](int begin, int end, int) {
     for (int c = begin; c < end; ++c) {
       Vec5 lo = w[c], hi = w[c];
-      for (int k = m.cellFaceStart[c]; k < m.cellFaceStart[c + 1]; ++k) {
-        const int f = m.cellFaces[k];
-        const int other = m.faceOwner[f] == c ? m.faceNeighbour[f] : m.faceOwner[f];
+      for (int k = m.cell_face_start[c]; k < m.cell_face_start[c + 1]; ++k) {
+        const int f = m.cell_faces[k];
+        const int other = m.face_owner[f] == c ? m.face_neighbour[f] : m.face_owner[f];
         const Vec5& wo = other >= 0 ? w[other] : wb[f - ni];
         lo = lo.cwiseMin(wo);
         hi = hi.cwiseMax(wo);
       }
       const Vec5 dmax = hi - w[c], dmin = lo - w[c];
       Vec5 p = Vec5::Ones();
-      for (int k = m.cellFaceStart[c]; k < m.cellFaceStart[c + 1]; ++k) {
-        const int f = m.cellFaces[k];
-        const Vec5 d2 = grad[c] * (m.faceCentroid[f] - m.centroid[c]);
+      for (int k = m.cell_face_start[c]; k < m.cell_face_start[c + 1]; ++k) {
+        const int f = m.cell_faces[k];
+        const Vec5 d2 = grad[c] * (m.face_centroid[f] - m.centroid[c]);
         for (int v = 0; v < 5; ++v) {
           const double b = d2[v];
           if (b == 0.0) continue;

@@ -1,17 +1,17 @@
-#include "ff/cfd/mesh.hpp"
+#include <flexflight/cfd/mesh.hpp>
 
 #include <algorithm>
 #include <map>
 #include <stdexcept>
 
-#include "ff/cfd/mesh_geometry.hpp"
+#include <flexflight/cfd/mesh_geometry.hpp>
 
 namespace ff::cfd {
 namespace {
 
 using FaceKey = std::array<int, 4>;
 
-FaceKey makeKey(const int* nodes, int n) {
+FaceKey make_key(const int* nodes, int n) {
   FaceKey k{-1, -1, -1, -1};
   for (int i = 0; i < n && i < 4; ++i) {  // insertion sort of at most four numbers
     int v = nodes[i];
@@ -31,7 +31,7 @@ struct LocalFace {
 
 }  // namespace
 
-BcType bcTypeFromName(const std::string& name) {
+BcType bc_type_from_name(const std::string& name) {
   static const std::pair<const char*, BcType> table[] = {{"wall", BcType::SlipWall},
                                                          {"farfield", BcType::Farfield},
                                                          {"inlet", BcType::SupersonicInlet},
@@ -47,7 +47,7 @@ BcType bcTypeFromName(const std::string& name) {
                            "' is no boundary type (wall, farfield, inlet, outlet, symmetry)");
 }
 
-const char* bcTypeName(BcType type) {
+const char* bc_type_name(BcType type) {
   switch (type) {
     case BcType::SlipWall:
       return "wall";
@@ -63,14 +63,14 @@ const char* bcTypeName(BcType type) {
   return "?";
 }
 
-int Mesh::patchIndex(const std::string& name) const {
+int Mesh::patch_index(const std::string& name) const {
   for (std::size_t p = 0; p < patches.size(); ++p)
     if (patches[p].name == name) return static_cast<int>(p);
   return -1;
 }
 
-Mesh Mesh::read(const std::string& mshPath, const MeshOptions& options) {
-  return build(readMsh(mshPath), options);
+Mesh Mesh::read(const std::string& msh_path, const MeshOptions& options) {
+  return build(read_msh(msh_path), options);
 }
 
 Mesh Mesh::build(const RawMesh& raw, const MeshOptions& options) {
@@ -78,24 +78,24 @@ Mesh Mesh::build(const RawMesh& raw, const MeshOptions& options) {
     MeshOptions plain = options;
     plain.reorder = false;
     Mesh first = build(raw, plain);
-    std::vector<int> adjStart(static_cast<std::size_t>(first.numCells()) + 1, 0);
-    for (int f = 0; f < first.numInterior; ++f) {
-      ++adjStart[first.faceOwner[f] + 1];
-      ++adjStart[first.faceNeighbour[f] + 1];
+    std::vector<int> adj_start(static_cast<std::size_t>(first.num_cells()) + 1, 0);
+    for (int f = 0; f < first.num_interior; ++f) {
+      ++adj_start[first.face_owner[f] + 1];
+      ++adj_start[first.face_neighbour[f] + 1];
     }
-    for (int c = 0; c < first.numCells(); ++c) adjStart[c + 1] += adjStart[c];
-    std::vector<int> adj(static_cast<std::size_t>(adjStart.back()));
-    std::vector<int> fill(adjStart.begin(), adjStart.end() - 1);
-    for (int f = 0; f < first.numInterior; ++f) {
-      adj[fill[first.faceOwner[f]]++] = first.faceNeighbour[f];
-      adj[fill[first.faceNeighbour[f]]++] = first.faceOwner[f];
+    for (int c = 0; c < first.num_cells(); ++c) adj_start[c + 1] += adj_start[c];
+    std::vector<int> adj(static_cast<std::size_t>(adj_start.back()));
+    std::vector<int> fill(adj_start.begin(), adj_start.end() - 1);
+    for (int f = 0; f < first.num_interior; ++f) {
+      adj[fill[first.face_owner[f]]++] = first.face_neighbour[f];
+      adj[fill[first.face_neighbour[f]]++] = first.face_owner[f];
     }
-    const std::vector<int> order = reverseCuthillMcKee(adjStart, adj);
+    const std::vector<int> order = reverse_cuthill_mc_kee(adj_start, adj);
     RawMesh permuted;
     permuted.nodes = raw.nodes;
     permuted.surfaces = raw.surfaces;
-    permuted.surfaceNames = raw.surfaceNames;
-    permuted.surfaceEntityGroups = raw.surfaceEntityGroups;
+    permuted.surface_names = raw.surface_names;
+    permuted.surface_entity_groups = raw.surface_entity_groups;
     permuted.volumes.reserve(raw.volumes.size());
     for (int old : order) permuted.volumes.push_back(raw.volumes[static_cast<std::size_t>(old)]);
     return build(permuted, plain);
@@ -104,34 +104,34 @@ Mesh Mesh::build(const RawMesh& raw, const MeshOptions& options) {
   Mesh m;
   m.nodes = raw.nodes;
   const int nc = static_cast<int>(raw.volumes.size());
-  m.cellType.resize(static_cast<std::size_t>(nc));
-  m.cellNodeStart.assign(1, 0);
+  m.cell_type.resize(static_cast<std::size_t>(nc));
+  m.cell_node_start.assign(1, 0);
   m.volume.resize(static_cast<std::size_t>(nc));
   m.centroid.resize(static_cast<std::size_t>(nc));
-  m.elementTag.resize(static_cast<std::size_t>(nc));
+  m.element_tag.resize(static_cast<std::size_t>(nc));
   std::vector<Vec3> x;
   for (int c = 0; c < nc; ++c) {
     const RawElement& e = raw.volumes[static_cast<std::size_t>(c)];
-    const CellType t = cellTypeFromGmsh(e.type);
-    m.cellType[c] = t;
-    m.elementTag[c] = e.tag;
+    const CellType t = cell_type_from_gmsh(e.type);
+    m.cell_type[c] = t;
+    m.element_tag[c] = e.tag;
     x.clear();
     Vec3 lo = m.nodes[e.nodes[0]], hi = lo;
-    for (int k = 0; k < e.numNodes; ++k) {
+    for (int k = 0; k < e.num_nodes; ++k) {
       const int node = e.nodes[static_cast<std::size_t>(k)];
-      m.cellNodes.push_back(node);
+      m.cell_nodes.push_back(node);
       x.push_back(m.nodes[node]);
       lo = lo.cwiseMin(m.nodes[node]);
       hi = hi.cwiseMax(m.nodes[node]);
     }
-    m.cellNodeStart.push_back(static_cast<int>(m.cellNodes.size()));
-    const CellGeometry g = cellGeometry(t, x);
+    m.cell_node_start.push_back(static_cast<int>(m.cell_nodes.size()));
+    const CellGeometry g = cell_geometry(t, x);
     const double size = (hi - lo).norm();
-    if (!(g.minSubVolume > options.degenerateTol * size * size * size)) {
+    if (!(g.min_sub_volume > options.degenerate_tol * size * size * size)) {
       throw MeshError("mesh: element " + std::to_string(e.tag) + ": " +
-                          (g.minSubVolume < 0.0 ? "inverted" : "degenerate") + " " +
-                          cellTypeName(t) + " (smallest sub-volume " +
-                          std::to_string(g.minSubVolume) + ")",
+                          (g.min_sub_volume < 0.0 ? "inverted" : "degenerate") + " " +
+                          cell_type_name(t) + " (smallest sub-volume " +
+                          std::to_string(g.min_sub_volume) + ")",
                       e.tag);
     }
     m.volume[c] = g.volume;
@@ -141,14 +141,14 @@ Mesh Mesh::build(const RawMesh& raw, const MeshOptions& options) {
   // All cell faces, matched by their sorted node sets.
   std::vector<LocalFace> all;
   for (int c = 0; c < nc; ++c) {
-    const CellTopology& topo = cellTopology(m.cellType[c]);
-    const int* cn = m.cellNodes.data() + m.cellNodeStart[c];
-    for (int f = 0; f < topo.numFaces; ++f) {
+    const CellTopology& topo = cell_topology(m.cell_type[c]);
+    const int* cn = m.cell_nodes.data() + m.cell_node_start[c];
+    for (int f = 0; f < topo.num_faces; ++f) {
       int fn[4];
-      const int n = topo.faceSize[static_cast<std::size_t>(f)];
+      const int n = topo.face_size[static_cast<std::size_t>(f)];
       for (int k = 0; k < n; ++k)
         fn[k] = cn[topo.faces[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)]];
-      all.push_back({makeKey(fn, n), c, f});
+      all.push_back({make_key(fn, n), c, f});
     }
   }
   std::sort(all.begin(), all.end(), [](const LocalFace& a, const LocalFace& b) {
@@ -159,35 +159,35 @@ Mesh Mesh::build(const RawMesh& raw, const MeshOptions& options) {
   std::map<FaceKey, std::pair<std::int64_t, std::string>> boundary;
   for (const RawElement& e : raw.surfaces) {
     std::string name;
-    auto groups = raw.surfaceEntityGroups.find(e.entityTag);
-    if (groups != raw.surfaceEntityGroups.end())
+    auto groups = raw.surface_entity_groups.find(e.entity_tag);
+    if (groups != raw.surface_entity_groups.end())
       for (int tag : groups->second) {
-        auto it = raw.surfaceNames.find(tag);
-        if (it != raw.surfaceNames.end()) {
+        auto it = raw.surface_names.find(tag);
+        if (it != raw.surface_names.end()) {
           name = it->second;
           break;
         }
       }
-    boundary[makeKey(e.nodes.data(), e.numNodes)] = {e.tag, name};
+    boundary[make_key(e.nodes.data(), e.num_nodes)] = {e.tag, name};
   }
 
   struct Face {
     int owner, neighbour, local, patch;
   };
   std::vector<Face> interior, outer;
-  std::map<std::string, int> patchIds;
+  std::map<std::string, int> patch_ids;
   for (std::size_t i = 0; i < all.size();) {
     std::size_t j = i + 1;
     while (j < all.size() && all[j].key == all[i].key) ++j;
     if (j - i > 2)
-      throw MeshError("mesh: element " + std::to_string(m.elementTag[all[i + 2].cell]) +
+      throw MeshError("mesh: element " + std::to_string(m.element_tag[all[i + 2].cell]) +
                           ": face shared by more than two cells",
-                      m.elementTag[all[i + 2].cell]);
+                      m.element_tag[all[i + 2].cell]);
     if (j - i == 2) {
       interior.push_back({all[i].cell, all[i + 1].cell, all[i].local, -1});
     } else {
       auto b = boundary.find(all[i].key);
-      const std::int64_t tag = m.elementTag[all[i].cell];
+      const std::int64_t tag = m.element_tag[all[i].cell];
       if (b == boundary.end())
         throw MeshError("mesh: element " + std::to_string(tag) +
                             ": hanging face (no neighbour cell and no boundary element)",
@@ -196,12 +196,12 @@ Mesh Mesh::build(const RawMesh& raw, const MeshOptions& options) {
         throw MeshError("mesh: boundary element " + std::to_string(b->second.first) +
                             " belongs to no named physical group",
                         b->second.first);
-      auto [it, added] = patchIds.emplace(b->second.second, static_cast<int>(patchIds.size()));
+      auto [it, added] = patch_ids.emplace(b->second.second, static_cast<int>(patch_ids.size()));
       if (added) {
         Patch p;
         p.name = b->second.second;
-        auto o = options.bcOverrides.find(p.name);
-        p.type = o != options.bcOverrides.end() ? o->second : bcTypeFromName(p.name);
+        auto o = options.bc_overrides.find(p.name);
+        p.type = o != options.bc_overrides.end() ? o->second : bc_type_from_name(p.name);
         m.patches.push_back(p);
       }
       outer.push_back({all[i].cell, -1, all[i].local, it->second});
@@ -214,58 +214,58 @@ Mesh Mesh::build(const RawMesh& raw, const MeshOptions& options) {
   std::sort(outer.begin(), outer.end(), [](const Face& a, const Face& b) {
     return a.patch != b.patch ? a.patch < b.patch : a.owner < b.owner;
   });
-  m.numInterior = static_cast<int>(interior.size());
+  m.num_interior = static_cast<int>(interior.size());
   std::vector<Face> faces = std::move(interior);
   faces.insert(faces.end(), outer.begin(), outer.end());
   const int nf = static_cast<int>(faces.size());
-  m.faceOwner.resize(static_cast<std::size_t>(nf));
-  m.faceNeighbour.resize(static_cast<std::size_t>(nf));
-  m.facePatch.resize(static_cast<std::size_t>(nf));
-  m.faceNormal.resize(static_cast<std::size_t>(nf));
-  m.faceArea.resize(static_cast<std::size_t>(nf));
-  m.faceCentroid.resize(static_cast<std::size_t>(nf));
-  m.faceNodeStart.assign(1, 0);
+  m.face_owner.resize(static_cast<std::size_t>(nf));
+  m.face_neighbour.resize(static_cast<std::size_t>(nf));
+  m.face_patch.resize(static_cast<std::size_t>(nf));
+  m.face_normal.resize(static_cast<std::size_t>(nf));
+  m.face_area.resize(static_cast<std::size_t>(nf));
+  m.face_centroid.resize(static_cast<std::size_t>(nf));
+  m.face_node_start.assign(1, 0);
   for (int f = 0; f < nf; ++f) {
     const Face& fc = faces[static_cast<std::size_t>(f)];
-    m.faceOwner[f] = fc.owner;
-    m.faceNeighbour[f] = fc.neighbour;
-    m.facePatch[f] = fc.patch;
+    m.face_owner[f] = fc.owner;
+    m.face_neighbour[f] = fc.neighbour;
+    m.face_patch[f] = fc.patch;
     if (fc.patch >= 0) {
       Patch& p = m.patches[static_cast<std::size_t>(fc.patch)];
-      if (p.numFaces == 0) p.firstFace = f;
-      ++p.numFaces;
+      if (p.num_faces == 0) p.first_face = f;
+      ++p.num_faces;
     }
-    const CellTopology& topo = cellTopology(m.cellType[fc.owner]);
-    const int* cn = m.cellNodes.data() + m.cellNodeStart[fc.owner];
+    const CellTopology& topo = cell_topology(m.cell_type[fc.owner]);
+    const int* cn = m.cell_nodes.data() + m.cell_node_start[fc.owner];
     const auto lf = static_cast<std::size_t>(fc.local);
     x.clear();
-    for (int k = 0; k < topo.faceSize[lf]; ++k) {
+    for (int k = 0; k < topo.face_size[lf]; ++k) {
       const int node = cn[topo.faces[lf][static_cast<std::size_t>(k)]];
-      m.faceNodes.push_back(node);
+      m.face_nodes.push_back(node);
       x.push_back(m.nodes[node]);
     }
-    m.faceNodeStart.push_back(static_cast<int>(m.faceNodes.size()));
-    const FaceGeometry g = faceGeometry(x);
-    m.faceArea[f] = g.areaVector.norm();
-    if (!(m.faceArea[f] > 0.0))
+    m.face_node_start.push_back(static_cast<int>(m.face_nodes.size()));
+    const FaceGeometry g = face_geometry(x);
+    m.face_area[f] = g.area_vector.norm();
+    if (!(m.face_area[f] > 0.0))
       throw MeshError(
-          "mesh: element " + std::to_string(m.elementTag[fc.owner]) + ": face of zero area",
-          m.elementTag[fc.owner]);
-    m.faceNormal[f] = g.areaVector / m.faceArea[f];
-    m.faceCentroid[f] = g.centroid;
+          "mesh: element " + std::to_string(m.element_tag[fc.owner]) + ": face of zero area",
+          m.element_tag[fc.owner]);
+    m.face_normal[f] = g.area_vector / m.face_area[f];
+    m.face_centroid[f] = g.centroid;
   }
   // Cell -> face lists.
-  m.cellFaceStart.assign(static_cast<std::size_t>(nc) + 1, 0);
+  m.cell_face_start.assign(static_cast<std::size_t>(nc) + 1, 0);
   for (int f = 0; f < nf; ++f) {
-    ++m.cellFaceStart[m.faceOwner[f] + 1];
-    if (m.faceNeighbour[f] >= 0) ++m.cellFaceStart[m.faceNeighbour[f] + 1];
+    ++m.cell_face_start[m.face_owner[f] + 1];
+    if (m.face_neighbour[f] >= 0) ++m.cell_face_start[m.face_neighbour[f] + 1];
   }
-  for (int c = 0; c < nc; ++c) m.cellFaceStart[c + 1] += m.cellFaceStart[c];
-  m.cellFaces.resize(static_cast<std::size_t>(m.cellFaceStart.back()));
-  std::vector<int> fill(m.cellFaceStart.begin(), m.cellFaceStart.end() - 1);
+  for (int c = 0; c < nc; ++c) m.cell_face_start[c + 1] += m.cell_face_start[c];
+  m.cell_faces.resize(static_cast<std::size_t>(m.cell_face_start.back()));
+  std::vector<int> fill(m.cell_face_start.begin(), m.cell_face_start.end() - 1);
   for (int f = 0; f < nf; ++f) {
-    m.cellFaces[fill[m.faceOwner[f]]++] = f;
-    if (m.faceNeighbour[f] >= 0) m.cellFaces[fill[m.faceNeighbour[f]]++] = f;
+    m.cell_faces[fill[m.face_owner[f]]++] = f;
+    if (m.face_neighbour[f] >= 0) m.cell_faces[fill[m.face_neighbour[f]]++] = f;
   }
   return m;
 }

@@ -1,10 +1,10 @@
-#include "ff/cfd/mesh_geometry.hpp"
+#include <flexflight/cfd/mesh_geometry.hpp>
 
 #include <stdexcept>
 
 namespace ff::cfd {
 
-const CellTopology& cellTopology(CellType type) {
+const CellTopology& cell_topology(CellType type) {
   // gmsh reference elements; faces ordered counter-clockwise seen from outside.
   static const CellTopology tet{
       4, 4, {{{0, 2, 1, -1}, {0, 1, 3, -1}, {0, 3, 2, -1}, {1, 2, 3, -1}}}, {3, 3, 3, 3}};
@@ -36,7 +36,7 @@ const CellTopology& cellTopology(CellType type) {
   return tet;
 }
 
-const char* cellTypeName(CellType type) {
+const char* cell_type_name(CellType type) {
   switch (type) {
     case CellType::Tet:
       return "tetrahedron";
@@ -50,8 +50,8 @@ const char* cellTypeName(CellType type) {
   return "cell";
 }
 
-CellType cellTypeFromGmsh(int gmshType) {
-  switch (gmshType) {
+CellType cell_type_from_gmsh(int gmsh_type) {
+  switch (gmsh_type) {
     case kTet4:
       return CellType::Tet;
     case kPyramid5:
@@ -65,22 +65,22 @@ CellType cellTypeFromGmsh(int gmshType) {
   }
 }
 
-FaceGeometry faceGeometry(std::span<const Vec3> x) {
+FaceGeometry face_geometry(std::span<const Vec3> x) {
   FaceGeometry g;
   if (x.size() == 3) {
-    g.areaVector = 0.5 * (x[1] - x[0]).cross(x[2] - x[0]);
+    g.area_vector = 0.5 * (x[1] - x[0]).cross(x[2] - x[0]);
     g.centroid = (x[0] + x[1] + x[2]) / 3.0;
     return g;
   }
-  g.areaVector = 0.5 * (x[2] - x[0]).cross(x[3] - x[1]);
+  g.area_vector = 0.5 * (x[2] - x[0]).cross(x[3] - x[1]);
   const Vec3 mean = 0.25 * (x[0] + x[1] + x[2] + x[3]);
-  const double a2 = g.areaVector.squaredNorm();
+  const double a2 = g.area_vector.squaredNorm();
   double wsum = 0.0;
   Vec3 c = Vec3::Zero();
   for (std::size_t k = 0; k < 4; ++k) {
     const Vec3& a = x[k];
     const Vec3& b = x[(k + 1) % 4];
-    const double w = a2 > 0.0 ? (a - mean).cross(b - mean).dot(g.areaVector) : 1.0;
+    const double w = a2 > 0.0 ? (a - mean).cross(b - mean).dot(g.area_vector) : 1.0;
     c += w * (mean + a + b) / 3.0;
     wsum += w;
   }
@@ -88,17 +88,17 @@ FaceGeometry faceGeometry(std::span<const Vec3> x) {
   return g;
 }
 
-CellGeometry cellGeometry(CellType type, std::span<const Vec3> x) {
-  const CellTopology& topo = cellTopology(type);
+CellGeometry cell_geometry(CellType type, std::span<const Vec3> x) {
+  const CellTopology& topo = cell_topology(type);
   Vec3 mean = Vec3::Zero();
-  for (int k = 0; k < topo.numNodes; ++k) mean += x[static_cast<std::size_t>(k)];
-  mean /= topo.numNodes;
+  for (int k = 0; k < topo.num_nodes; ++k) mean += x[static_cast<std::size_t>(k)];
+  mean /= topo.num_nodes;
   CellGeometry g;
-  g.minSubVolume = 1e300;
+  g.min_sub_volume = 1e300;
   Vec3 moment = Vec3::Zero();
-  for (int f = 0; f < topo.numFaces; ++f) {
+  for (int f = 0; f < topo.num_faces; ++f) {
     const auto fi = static_cast<std::size_t>(f);
-    const int n = topo.faceSize[fi];
+    const int n = topo.face_size[fi];
     Vec3 fc = Vec3::Zero();
     for (int k = 0; k < n; ++k)
       fc += x[static_cast<std::size_t>(topo.faces[fi][static_cast<std::size_t>(k)])];
@@ -109,7 +109,7 @@ CellGeometry cellGeometry(CellType type, std::span<const Vec3> x) {
           x[static_cast<std::size_t>(topo.faces[fi][static_cast<std::size_t>((k + 1) % n)])];
       const double v = (a - fc).cross(b - fc).dot(fc - mean) / 6.0;
       g.volume += v;
-      g.minSubVolume = std::min(g.minSubVolume, v);
+      g.min_sub_volume = std::min(g.min_sub_volume, v);
       moment += v * 0.25 * (mean + fc + a + b);
     }
   }

@@ -1,4 +1,4 @@
-#include "ff/cfd/solver.hpp"
+#include <flexflight/cfd/solver.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@ namespace {
 constexpr double kMinCflFactor = 1e-3;
 }  // namespace
 
-double relativeResidual(const Vec5& rms, const Vec5& first) {
+double relative_residual(const Vec5& rms, const Vec5& first) {
   // Mass, momentum (as a vector, so a zero component in 2-D flow does not matter) and energy.
   const double mom = rms.segment<3>(1).norm() / std::max(first.segment<3>(1).norm(), 1e-300);
   return std::max({rms[0] / first[0], mom, rms[4] / first[4]});
@@ -24,8 +24,8 @@ Solver::Solver(const Mesh& mesh, const Gas& gas, const BoundaryConditions& bc,
       pool_(pool),
       spatial_(mesh, gas, bc, spatial, pool),
       lusgs_(mesh, gas, options.blocks, options.omega) {
-  diag_.resize(static_cast<std::size_t>(mesh.numCells()));
-  cflFactor_.assign(static_cast<std::size_t>(mesh.numCells()), 1.0);
+  diag_.resize(static_cast<std::size_t>(mesh.num_cells()));
+  cfl_factor_.assign(static_cast<std::size_t>(mesh.num_cells()), 1.0);
 }
 
 Solver::Solver(Mesh& mesh, const Gas& gas, const BoundaryConditions& bc,
@@ -34,41 +34,41 @@ Solver::Solver(Mesh& mesh, const Gas& gas, const BoundaryConditions& bc,
   movable_ = &mesh;
 }
 
-void Solver::setNodePositions(std::vector<Vec3> nodes, std::vector<Vec3> velocities) {
+void Solver::set_node_positions(std::vector<Vec3> nodes, std::vector<Vec3> velocities) {
   if (movable_ == nullptr)
-    throw std::logic_error("Solver::setNodePositions: the solver was built on a const mesh");
+    throw std::logic_error("Solver::set_node_positions: the solver was built on a const mesh");
   if (!ale_) ale_ = std::make_unique<AleGeometry>(*movable_);
-  ale_->setNextNodes(std::move(nodes), std::move(velocities));
+  ale_->set_next_nodes(std::move(nodes), std::move(velocities));
 }
 
 void Solver::initialise(const Vec5& primitive) {
-  u_.assign(static_cast<std::size_t>(mesh_.numCells()), gas_.toConservative(primitive));
+  u_.assign(static_cast<std::size_t>(mesh_.num_cells()), gas_.to_conservative(primitive));
 }
 
-void Solver::initialise(const std::function<Vec5(const Vec3&)>& primitiveAt) {
-  u_.resize(static_cast<std::size_t>(mesh_.numCells()));
-  for (int c = 0; c < mesh_.numCells(); ++c)
-    u_[c] = gas_.toConservative(primitiveAt(mesh_.centroid[c]));
+void Solver::initialise(const std::function<Vec5(const Vec3&)>& primitive_at) {
+  u_.resize(static_cast<std::size_t>(mesh_.num_cells()));
+  for (int c = 0; c < mesh_.num_cells(); ++c)
+    u_[c] = gas_.to_conservative(primitive_at(mesh_.centroid[c]));
 }
 
 StateField Solver::primitive() const {
   StateField w(u_.size());
-  for (std::size_t c = 0; c < u_.size(); ++c) w[c] = gas_.toPrimitive(u_[c]);
+  for (std::size_t c = 0; c < u_.size(); ++c) w[c] = gas_.to_primitive(u_[c]);
   return w;
 }
 
-Vec5 Solver::iterate(double cfl, double physicalDt, double bdfA, int iteration) {
-  const int nc = mesh_.numCells();
+Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration) {
+  const int nc = mesh_.num_cells();
   spatial_.evaluate(u_, r_);
-  if (physicalDt > 0.0) physicalSource(physicalDt, bdfA);
-  const auto& lsum = spatial_.cellSpectralRadius();
+  if (physical_dt > 0.0) physical_source(physical_dt, bdf_a);
+  const auto& lsum = spatial_.cell_spectral_radius();
   Vec5 sum = Vec5::Zero();
   std::vector<Vec5> partial(static_cast<std::size_t>(ThreadPool::chunks(nc)), Vec5::Zero());
-  pool_.parallelFor(nc, [&](int b, int e, int chunk) {
+  pool_.parallel_for(nc, [&](int b, int e, int chunk) {
     Vec5 s = Vec5::Zero();
     for (int c = b; c < e; ++c) {
-      diag_[c] = lsum[c] / (cfl * cflFactor_[c]) +
-                 (physicalDt > 0.0 ? bdfA * mesh_.volume[c] / physicalDt : 0.0);
+      diag_[c] = lsum[c] / (cfl * cfl_factor_[c]) +
+                 (physical_dt > 0.0 ? bdf_a * mesh_.volume[c] / physical_dt : 0.0);
       const Vec5 rv = r_[c] / mesh_.volume[c];
       s += rv.cwiseProduct(rv);
       r_[c] = -r_[c];
@@ -77,16 +77,17 @@ Vec5 Solver::iterate(double cfl, double physicalDt, double bdfA, int iteration) 
   });
   for (const Vec5& s : partial) sum += s;
   const Vec5 rms = (sum / nc).cwiseSqrt();
-  lusgs_.solve(u_, r_, diag_, spatial_.faceSpectralRadius(), spatial_.faceGridSpeed(), du_, pool_);
+  lusgs_.solve(u_, r_, diag_, spatial_.face_spectral_radius(), spatial_.face_grid_speed(), du_,
+               pool_);
   // Check every updated state before committing any of them.
   std::vector<int> bad(static_cast<std::size_t>(ThreadPool::chunks(nc)),
                        std::numeric_limits<int>::max());
   scale_.resize(static_cast<std::size_t>(nc));
-  const double keep = 1.0 - options_.updateLimit;
-  pool_.parallelFor(nc, [&](int b, int e, int chunk) {
+  const double keep = 1.0 - options_.update_limit;
+  pool_.parallel_for(nc, [&](int b, int e, int chunk) {
     for (int c = b; c < e; ++c) {
       double a = 1.0;
-      if (options_.updateLimit > 0.0 && du_[c].allFinite()) {
+      if (options_.update_limit > 0.0 && du_[c].allFinite()) {
         const double rho = u_[c][0], p = gas_.pressure(u_[c]);
         int k = 0;
         for (; k < 30; ++k) {
@@ -97,7 +98,7 @@ Vec5 Solver::iterate(double cfl, double physicalDt, double bdfA, int iteration) 
         if (k == 30) a = 0.0;  // no acceptable step: keep the cell this iteration
       }
       scale_[c] = a;
-      if (!isPhysical(gas_, u_[c] + a * du_[c])) {
+      if (!is_physical(gas_, u_[c] + a * du_[c])) {
         bad[static_cast<std::size_t>(chunk)] = c;
         break;
       }
@@ -106,71 +107,73 @@ Vec5 Solver::iterate(double cfl, double physicalDt, double bdfA, int iteration) 
   const int first = *std::min_element(bad.begin(), bad.end());
   if (first != std::numeric_limits<int>::max() || !rms.allFinite()) {
     const int cell = first != std::numeric_limits<int>::max() ? first : 0;
-    const Vec5 w = gas_.toPrimitive(u_[cell] + du_[cell]);
+    const Vec5 w = gas_.to_primitive(u_[cell] + du_[cell]);
     std::ostringstream msg;
     msg << "non-physical state at iteration " << iteration << " in cell " << cell
-        << " (gmsh element " << mesh_.elementTag[cell] << ", centroid "
+        << " (gmsh element " << mesh_.element_tag[cell] << ", centroid "
         << mesh_.centroid[cell].transpose() << "): density " << w[0] << ", pressure " << w[4];
-    throw NonPhysicalStateError(msg.str(), cell, mesh_.elementTag[cell], iteration);
+    throw NonPhysicalStateError(msg.str(), cell, mesh_.element_tag[cell], iteration);
   }
-  pool_.parallelFor(nc, [&](int b, int e, int) {
+  pool_.parallel_for(nc, [&](int b, int e, int) {
     for (int c = b; c < e; ++c) u_[c] += scale_[c] * du_[c];
   });
   // Local CFL: where the update had to be scaled, the cell's next pseudo-time step shrinks to
   // about what was acceptable; it grows back by 20 % per iteration.
-  pool_.parallelFor(nc, [&](int b, int e, int) {
+  pool_.parallel_for(nc, [&](int b, int e, int) {
     for (int c = b; c < e; ++c)
-      cflFactor_[c] = scale_[c] < 1.0 ? std::max(kMinCflFactor, scale_[c] * cflFactor_[c])
-                                      : std::min(1.0, 1.2 * cflFactor_[c]);
+      cfl_factor_[c] = scale_[c] < 1.0 ? std::max(kMinCflFactor, scale_[c] * cfl_factor_[c])
+                                       : std::min(1.0, 1.2 * cfl_factor_[c]);
   });
-  if (options_.localFirstOrderHold > 0 && spatial_.secondOrder() && !spatial_.limiterFrozen()) {
-    const int until = spatial_.evaluations() + options_.localFirstOrderHold;
+  if (options_.local_first_order_hold > 0 && spatial_.second_order() &&
+      !spatial_.limiter_frozen()) {
+    const int until = spatial_.evaluations() + options_.local_first_order_hold;
     for (int c = 0; c < nc; ++c)
-      if (scale_[c] < 1.0) spatial_.holdFirstOrder(c, until);
+      if (scale_[c] < 1.0) spatial_.hold_first_order(c, until);
   }
   return rms;
 }
 
-SteadyResult Solver::runSteady(const Monitor& monitor) {
+SteadyResult Solver::run_steady(const Monitor& monitor) {
   SteadyResult result;
   Vec5 first = Vec5::Zero();
   const double tiny = 1e-300;
   const bool start1 = spatial_.options().order >= 2 &&
-                      (options_.firstOrderIterations > 0 || options_.firstOrderDrop > 0.0);
-  spatial_.setFirstOrder(start1);
-  double secondStart = 0.0;  // orders dropped when second order began
-  for (int it = 1; it <= options_.maxIterations; ++it) {
+                      (options_.first_order_iterations > 0 || options_.first_order_drop > 0.0);
+  spatial_.set_first_order(start1);
+  double second_start = 0.0;  // orders dropped when second order began
+  for (int it = 1; it <= options_.max_iterations; ++it) {
     const double ramp =
-        options_.cflRampIterations > 0
-            ? std::min(1.0, (it - 1) / static_cast<double>(options_.cflRampIterations))
+        options_.cfl_ramp_iterations > 0
+            ? std::min(1.0, (it - 1) / static_cast<double>(options_.cfl_ramp_iterations))
             : 1.0;
-    const double cfl = options_.cflStart + ramp * (options_.cfl - options_.cflStart);
+    const double cfl = options_.cfl_start + ramp * (options_.cfl - options_.cfl_start);
     ++iteration_;
     const Vec5 rms = iterate(cfl, 0.0, 0.0, iteration_);
     if (it == 1) first = rms.cwiseMax(tiny);
-    const double relative = relativeResidual(rms, first);
-    IterationRecord rec{iteration_, 0, rms, relative, cfl, spatial_.firstOrderCells()};
+    const double relative = relative_residual(rms, first);
+    IterationRecord rec{iteration_, 0, rms, relative, cfl, spatial_.first_order_cells()};
     if (monitor) monitor(rec);
     result.iterations = it;
-    result.ordersDropped = -std::log10(std::max(relative, tiny));
-    if (options_.divergenceRise > 0.0 && -result.ordersDropped > options_.divergenceRise)
-      throw DivergedError("the residual rose " + std::to_string(-result.ordersDropped) +
+    result.orders_dropped = -std::log10(std::max(relative, tiny));
+    if (options_.divergence_rise > 0.0 && -result.orders_dropped > options_.divergence_rise)
+      throw DivergedError("the residual rose " + std::to_string(-result.orders_dropped) +
                               " orders above its first value at iteration " +
                               std::to_string(iteration_) + ": the run diverged",
                           iteration_);
-    if (!spatial_.secondOrder()) {
+    if (!spatial_.second_order()) {
       if (start1 &&
-          ((options_.firstOrderIterations > 0 && it >= options_.firstOrderIterations) ||
-           (options_.firstOrderDrop > 0.0 && result.ordersDropped >= options_.firstOrderDrop))) {
-        spatial_.setFirstOrder(false);
-        secondStart = result.ordersDropped;
+          ((options_.first_order_iterations > 0 && it >= options_.first_order_iterations) ||
+           (options_.first_order_drop > 0.0 &&
+            result.orders_dropped >= options_.first_order_drop))) {
+        spatial_.set_first_order(false);
+        second_start = result.orders_dropped;
       }
       continue;  // the steady stop and the limiter freeze count at second order only
     }
-    if (options_.limiterFreezeDrop > 0.0 &&
-        result.ordersDropped - secondStart >= options_.limiterFreezeDrop)
-      spatial_.freezeLimiter(true);
-    if (result.ordersDropped >= options_.residualDrop) {
+    if (options_.limiter_freeze_drop > 0.0 &&
+        result.orders_dropped - second_start >= options_.limiter_freeze_drop)
+      spatial_.freeze_limiter(true);
+    if (result.orders_dropped >= options_.residual_drop) {
       result.converged = true;
       break;
     }
@@ -178,14 +181,14 @@ SteadyResult Solver::runSteady(const Monitor& monitor) {
   return result;
 }
 
-void Solver::physicalSource(double dt, double a) {
+void Solver::physical_source(double dt, double a) {
   // BDF: R* = R + V (a U - b U^n + c U^(n-1)) / dt, with (a, b, c) = (1.5, 2, 0.5) or (1, 1, 0).
   const double b = a > 1.0 ? 2.0 : 1.0;
   const double c2 = a > 1.0 ? 0.5 : 0.0;
   if (ale_) {  // moving mesh: V^(n+1), V^n, V^(n-1)
-    const std::vector<double>& vn = ale_->volumeN();
-    const std::vector<double>& vnm1 = ale_->volumeNm1();
-    pool_.parallelFor(mesh_.numCells(), [&](int lo, int hi, int) {
+    const std::vector<double>& vn = ale_->volume_n();
+    const std::vector<double>& vnm1 = ale_->volume_nm1();
+    pool_.parallel_for(mesh_.num_cells(), [&](int lo, int hi, int) {
       for (int c = lo; c < hi; ++c) {
         Vec5 s = a * mesh_.volume[c] * u_[c] - b * vn[c] * un_[c];
         if (c2 != 0.0) s += c2 * vnm1[c] * unm1_[c];
@@ -194,7 +197,7 @@ void Solver::physicalSource(double dt, double a) {
     });
     return;
   }
-  pool_.parallelFor(mesh_.numCells(), [&](int lo, int hi, int) {
+  pool_.parallel_for(mesh_.num_cells(), [&](int lo, int hi, int) {
     for (int c = lo; c < hi; ++c) {
       Vec5 s = a * u_[c] - b * un_[c];
       if (c2 != 0.0) s += c2 * unm1_[c];
@@ -204,30 +207,30 @@ void Solver::physicalSource(double dt, double a) {
 }
 
 int Solver::advance(double dt, const Monitor& monitor) {
-  const bool bdf2 = step_ > 0 && std::abs(dtPrevious_ - dt) <= 1e-12 * dt;
+  const bool bdf2 = step_ > 0 && std::abs(dt_previous_ - dt) <= 1e-12 * dt;
   unm1_ = un_;
   un_ = u_;
   const double a = bdf2 ? 1.5 : 1.0;
   if (ale_) {
-    ale_->advance(dt, bdf2, options_.gridFlux, spatial_.faceGridSpeed(),
-                  spatial_.faceGridVelocity());
-    spatial_.updateGeometry();
+    ale_->advance(dt, bdf2, options_.grid_flux, spatial_.face_grid_speed(),
+                  spatial_.face_grid_velocity());
+    spatial_.update_geometry();
   }
   ++step_;
   Vec5 first = Vec5::Zero();
   int used = 0;
-  for (int k = 1; k <= options_.innerIterations; ++k) {
+  for (int k = 1; k <= options_.inner_iterations; ++k) {
     ++iteration_;
     const Vec5 rms = iterate(options_.cfl, dt, a, iteration_);
     if (k == 1) first = rms.cwiseMax(1e-300);
-    const double relative = relativeResidual(rms, first);
+    const double relative = relative_residual(rms, first);
     if (monitor)
-      monitor({iteration_, step_, rms, relative, options_.cfl, spatial_.firstOrderCells()});
+      monitor({iteration_, step_, rms, relative, options_.cfl, spatial_.first_order_cells()});
     used = k;
-    if (relative <= std::pow(10.0, -options_.innerDrop)) break;
+    if (relative <= std::pow(10.0, -options_.inner_drop)) break;
   }
   time_ += dt;
-  dtPrevious_ = dt;
+  dt_previous_ = dt;
   return used;
 }
 

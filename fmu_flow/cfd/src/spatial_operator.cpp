@@ -1,4 +1,4 @@
-#include "ff/cfd/spatial_operator.hpp"
+#include <flexflight/cfd/spatial_operator.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -10,52 +10,52 @@ SpatialOperator::SpatialOperator(const Mesh& mesh, const Gas& gas, const Boundar
                                  const SpatialOptions& options, ThreadPool& pool)
     : mesh_(mesh), gas_(gas), bc_(bc), options_(options), pool_(pool), flux_(gas) {
   if (options_.order >= 2) {
-    gradient_ = makeGradient(options_.gradient, mesh);
+    gradient_ = make_gradient(options_.gradient, mesh);
     if (options_.limiter) {
       const Vec5& f = bc.freestream();
       const double speed =
-          std::max(std::sqrt(f[1] * f[1] + f[2] * f[2] + f[3] * f[3]), gas.soundSpeed(f));
+          std::max(std::sqrt(f[1] * f[1] + f[2] * f[2] + f[3] * f[3]), gas.sound_speed(f));
       Vec5 scale;
       scale << f[0], speed, speed, speed, f[4];
-      limiter_ = std::make_unique<VenkatakrishnanLimiter>(mesh, options_.venkatK, scale,
-                                                          options_.refLength);
+      limiter_ = std::make_unique<VenkatakrishnanLimiter>(mesh, options_.venkat_k, scale,
+                                                          options_.ref_length);
     }
   }
-  const auto nf = static_cast<std::size_t>(mesh.numFaces());
+  const auto nf = static_cast<std::size_t>(mesh.num_faces());
   lambda_.assign(nf, 0.0);
   vgn_.assign(nf, 0.0);
-  faceFlux_.assign(nf, Vec5::Zero());
-  pb_.assign(static_cast<std::size_t>(mesh.numBoundaryFaces()), 0.0);
-  lambdaSum_.assign(static_cast<std::size_t>(mesh.numCells()), 0.0);
+  face_flux_.assign(nf, Vec5::Zero());
+  pb_.assign(static_cast<std::size_t>(mesh.num_boundary_faces()), 0.0);
+  lambda_sum_.assign(static_cast<std::size_t>(mesh.num_cells()), 0.0);
 }
 
-void SpatialOperator::updateGeometry() {
-  if (gradient_) gradient_->updateGeometry();
-  if (limiter_) limiter_->updateGeometry();
+void SpatialOperator::update_geometry() {
+  if (gradient_) gradient_->update_geometry();
+  if (limiter_) limiter_->update_geometry();
 }
 
-void SpatialOperator::holdFirstOrder(int cell, int until) {
-  if (holdUntil_.empty()) holdUntil_.assign(static_cast<std::size_t>(mesh_.numCells()), 0);
-  int& h = holdUntil_[static_cast<std::size_t>(cell)];
+void SpatialOperator::hold_first_order(int cell, int until) {
+  if (hold_until_.empty()) hold_until_.assign(static_cast<std::size_t>(mesh_.num_cells()), 0);
+  int& h = hold_until_[static_cast<std::size_t>(cell)];
   h = std::max(h, until);
 }
 
-void SpatialOperator::freezeLimiter(bool freeze) {
+void SpatialOperator::freeze_limiter(bool freeze) {
   frozen_ = freeze && !phi_.empty();
   if (frozen_)
-    for (int& h : holdUntil_)
+    for (int& h : hold_until_)
       if (h >= evaluations_) h = std::numeric_limits<int>::max();
 }
 
-int SpatialOperator::firstOrderCells() const {
-  if (!secondOrder()) return mesh_.numCells();
-  return static_cast<int>(std::count_if(holdUntil_.begin(), holdUntil_.end(),
+int SpatialOperator::first_order_cells() const {
+  if (!second_order()) return mesh_.num_cells();
+  return static_cast<int>(std::count_if(hold_until_.begin(), hold_until_.end(),
                                         [&](int h) { return h >= evaluations_; }));
 }
 
 inline void SpatialOperator::reconstruct(int cell, int face, Vec5& w) const {
-  if (!holdUntil_.empty() && holdUntil_[static_cast<std::size_t>(cell)] >= evaluations_) return;
-  const Vec3 dx = mesh_.faceCentroid[face] - mesh_.centroid[cell];
+  if (!hold_until_.empty() && hold_until_[static_cast<std::size_t>(cell)] >= evaluations_) return;
+  const Vec3 dx = mesh_.face_centroid[face] - mesh_.centroid[cell];
   Vec5 d = grad_[cell] * dx;
   if (limiter_) d = d.cwiseProduct(phi_[cell]);
   // Positivity: scale the whole increment so that rho_f >= eps rho_c and p_f >= eps p_c.
@@ -69,15 +69,15 @@ inline void SpatialOperator::reconstruct(int cell, int face, Vec5& w) const {
 
 void SpatialOperator::evaluate(const StateField& u, StateField& residual) {
   const Mesh& m = mesh_;
-  const int nc = m.numCells();
-  const int ni = m.numInteriorFaces();
-  const int nb = m.numBoundaryFaces();
+  const int nc = m.num_cells();
+  const int ni = m.num_interior_faces();
+  const int nb = m.num_boundary_faces();
   w_.resize(u.size());
-  pool_.parallelFor(nc, [&](int b, int e, int) {
-    for (int c = b; c < e; ++c) w_[c] = gas_.toPrimitive(u[c]);
+  pool_.parallel_for(nc, [&](int b, int e, int) {
+    for (int c = b; c < e; ++c) w_[c] = gas_.to_primitive(u[c]);
   });
   ++evaluations_;
-  const bool second = secondOrder();
+  const bool second = second_order();
   if (second) {
     // Boundary face values for the gradients: the state the condition imposes on the face. On
     // walls it comes from the interior state extrapolated with the previous (lagged) limited
@@ -86,25 +86,25 @@ void SpatialOperator::evaluate(const StateField& u, StateField& residual) {
     // the two symmetry planes of a thin slab, leaves an undamped mode).
     wb_.resize(static_cast<std::size_t>(nb));
     const bool lagged = grad_.size() == w_.size();
-    pool_.parallelFor(nb, [&](int b, int e, int) {
+    pool_.parallel_for(nb, [&](int b, int e, int) {
       for (int k = b; k < e; ++k) {
         const int f = ni + k;
-        Vec5 wi = w_[m.faceOwner[f]];
+        Vec5 wi = w_[m.face_owner[f]];
         if (lagged &&
-            mesh_.patches[static_cast<std::size_t>(m.facePatch[f])].type == BcType::SlipWall)
-          reconstruct(m.faceOwner[f], f, wi);
-        wb_[k] = bc_.faceState(k, wi, vgn_[f]);
+            mesh_.patches[static_cast<std::size_t>(m.face_patch[f])].type == BcType::SlipWall)
+          reconstruct(m.face_owner[f], f, wi);
+        wb_[k] = bc_.face_state(k, wi, vgn_[f]);
       }
     });
     gradient_->compute(w_, wb_, grad_, pool_);
     if (limiter_ && !frozen_) limiter_->compute(w_, wb_, grad_, phi_, pool_);
   }
   const double g = gas_.gamma;
-  pool_.parallelFor(m.numFaces(), [&](int b, int e, int) {
+  pool_.parallel_for(m.num_faces(), [&](int b, int e, int) {
     for (int f = b; f < e; ++f) {
-      const int o = m.faceOwner[f];
-      const int nbr = m.faceNeighbour[f];
-      const Vec3& n = m.faceNormal[f];
+      const int o = m.face_owner[f];
+      const int nbr = m.face_neighbour[f];
+      const Vec3& n = m.face_normal[f];
       Vec5 wl = w_[o];
       if (second) reconstruct(o, f, wl);
       Vec5 wr;
@@ -118,7 +118,8 @@ void SpatialOperator::evaluate(const StateField& u, StateField& residual) {
         wo = bc_.ghost(f - ni, w_[o], vgn_[f]);
       }
       double p = 0.0;
-      faceFlux_[f] = flux_(wl, wr, n, vgn_[f], &p, vg_.empty() ? nullptr : &vg_[f]) * m.faceArea[f];
+      face_flux_[f] =
+          flux_(wl, wr, n, vgn_[f], &p, vg_.empty() ? nullptr : &vg_[f]) * m.face_area[f];
       if (nbr < 0) pb_[f - ni] = p;
       // The larger spectral radius of the two sides, so that the LU-SGS off-diagonal products
       // A(U_j) dU_j stay dominated by the diagonal even where the states differ strongly (an
@@ -127,24 +128,24 @@ void SpatialOperator::evaluate(const StateField& u, StateField& residual) {
         const double vn = w[1] * n[0] + w[2] * n[1] + w[3] * n[2] - vgn_[f];
         return std::abs(vn) + std::sqrt(g * w[4] / w[0]);
       };
-      lambda_[f] = std::max(radius(w_[o]), radius(wo)) * m.faceArea[f];
+      lambda_[f] = std::max(radius(w_[o]), radius(wo)) * m.face_area[f];
     }
   });
   residual.resize(u.size());
-  pool_.parallelFor(nc, [&](int b, int e, int) {
+  pool_.parallel_for(nc, [&](int b, int e, int) {
     for (int c = b; c < e; ++c) {
       Vec5 r = Vec5::Zero();
       double l = 0.0;
-      for (int k = m.cellFaceStart[c]; k < m.cellFaceStart[c + 1]; ++k) {
-        const int f = m.cellFaces[k];
-        if (m.faceOwner[f] == c)
-          r += faceFlux_[f];
+      for (int k = m.cell_face_start[c]; k < m.cell_face_start[c + 1]; ++k) {
+        const int f = m.cell_faces[k];
+        if (m.face_owner[f] == c)
+          r += face_flux_[f];
         else
-          r -= faceFlux_[f];
+          r -= face_flux_[f];
         l += lambda_[f];
       }
       residual[c] = r;
-      lambdaSum_[c] = l;
+      lambda_sum_[c] = l;
     }
   });
 }

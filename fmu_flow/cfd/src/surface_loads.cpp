@@ -1,4 +1,4 @@
-#include "ff/cfd/surface_loads.hpp"
+#include <flexflight/cfd/surface_loads.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -14,65 +14,65 @@ std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 SurfaceLoads::SurfaceLoads(const Mesh& mesh) {
   for (const Patch& p : mesh.patches) {
     if (p.type != BcType::SlipWall) continue;
-    for (int f = p.firstFace; f < p.firstFace + p.numFaces; ++f) wallFaces_.push_back(f);
+    for (int f = p.first_face; f < p.first_face + p.num_faces; ++f) wall_faces_.push_back(f);
   }
-  for (int f : wallFaces_)
-    for (int k = mesh.faceNodeStart[sz(f)]; k < mesh.faceNodeStart[sz(f) + 1]; ++k)
-      wallNodes_.push_back(mesh.faceNodes[sz(k)]);
-  std::sort(wallNodes_.begin(), wallNodes_.end());
-  wallNodes_.erase(std::unique(wallNodes_.begin(), wallNodes_.end()), wallNodes_.end());
-  nodeSlot_.assign(mesh.nodes.size(), -1);
-  for (std::size_t i = 0; i < wallNodes_.size(); ++i)
-    nodeSlot_[sz(wallNodes_[i])] = static_cast<int>(i);
+  for (int f : wall_faces_)
+    for (int k = mesh.face_node_start[sz(f)]; k < mesh.face_node_start[sz(f) + 1]; ++k)
+      wall_nodes_.push_back(mesh.face_nodes[sz(k)]);
+  std::sort(wall_nodes_.begin(), wall_nodes_.end());
+  wall_nodes_.erase(std::unique(wall_nodes_.begin(), wall_nodes_.end()), wall_nodes_.end());
+  node_slot_.assign(mesh.nodes.size(), -1);
+  for (std::size_t i = 0; i < wall_nodes_.size(); ++i)
+    node_slot_[sz(wall_nodes_[i])] = static_cast<int>(i);
 }
 
-std::vector<Vec3> SurfaceLoads::faceMeans(const Mesh& mesh,
-                                          const std::vector<Vec3>& wallNodeField) const {
-  if (wallNodeField.size() != wallNodes_.size())
-    throw std::invalid_argument("SurfaceLoads::faceMeans: wallNodeField has " +
-                                std::to_string(wallNodeField.size()) + " values, " +
-                                std::to_string(wallNodes_.size()) + " wall nodes");
+std::vector<Vec3> SurfaceLoads::face_means(const Mesh& mesh,
+                                           const std::vector<Vec3>& wall_node_field) const {
+  if (wall_node_field.size() != wall_nodes_.size())
+    throw std::invalid_argument("SurfaceLoads::face_means: wall_node_field has " +
+                                std::to_string(wall_node_field.size()) + " values, " +
+                                std::to_string(wall_nodes_.size()) + " wall nodes");
   std::vector<Vec3> out;
-  out.reserve(wallFaces_.size());
-  for (int f : wallFaces_) {
+  out.reserve(wall_faces_.size());
+  for (int f : wall_faces_) {
     Vec3 sum = Vec3::Zero();
-    const int a = mesh.faceNodeStart[sz(f)], b = mesh.faceNodeStart[sz(f) + 1];
-    for (int k = a; k < b; ++k) sum += wallNodeField[sz(nodeSlot_[sz(mesh.faceNodes[sz(k)])])];
+    const int a = mesh.face_node_start[sz(f)], b = mesh.face_node_start[sz(f) + 1];
+    for (int k = a; k < b; ++k) sum += wall_node_field[sz(node_slot_[sz(mesh.face_nodes[sz(k)])])];
     out.push_back(sum / static_cast<double>(b - a));
   }
   return out;
 }
 
 SurfaceLoadResult SurfaceLoads::integrate(const Mesh& mesh, const std::vector<double>& pressure,
-                                          double pRef, const BodyAxes& axes,
-                                          const std::vector<std::vector<Vec3>>& modeShapes) const {
-  if (pressure.size() != sz(mesh.numBoundaryFaces()))
+                                          double p_ref, const BodyAxes& axes,
+                                          const std::vector<std::vector<Vec3>>& mode_shapes) const {
+  if (pressure.size() != sz(mesh.num_boundary_faces()))
     throw std::invalid_argument("SurfaceLoads::integrate: pressure has " +
                                 std::to_string(pressure.size()) + " values, " +
-                                std::to_string(mesh.numBoundaryFaces()) + " boundary faces");
-  for (std::size_t i = 0; i < modeShapes.size(); ++i)
-    if (modeShapes[i].size() != wallFaces_.size())
-      throw std::invalid_argument("SurfaceLoads::integrate: modeShapes[" + std::to_string(i) +
-                                  "] has " + std::to_string(modeShapes[i].size()) + " values, " +
-                                  std::to_string(wallFaces_.size()) + " wall faces");
+                                std::to_string(mesh.num_boundary_faces()) + " boundary faces");
+  for (std::size_t i = 0; i < mode_shapes.size(); ++i)
+    if (mode_shapes[i].size() != wall_faces_.size())
+      throw std::invalid_argument("SurfaceLoads::integrate: mode_shapes[" + std::to_string(i) +
+                                  "] has " + std::to_string(mode_shapes[i].size()) + " values, " +
+                                  std::to_string(wall_faces_.size()) + " wall faces");
   SurfaceLoadResult out;
-  out.generalised = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(modeShapes.size()));
+  out.generalised = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(mode_shapes.size()));
   Vec3 moment = Vec3::Zero();
-  const int ni = mesh.numInteriorFaces();
-  for (std::size_t j = 0; j < wallFaces_.size(); ++j) {
-    const int f = wallFaces_[j];
-    const double p = pressure[sz(f - ni)] - pRef;
-    const Vec3 df = p * mesh.faceArea[sz(f)] * mesh.faceNormal[sz(f)];
-    out.forceMesh += df;
-    moment += (mesh.faceCentroid[sz(f)] - axes.cgMesh).cross(df);
-    if (modeShapes.empty()) continue;
-    const Vec3 dfBody = axes.bodyFromMesh * df;
-    for (std::size_t i = 0; i < modeShapes.size(); ++i)
-      out.generalised[static_cast<Eigen::Index>(i)] += modeShapes[i][j].dot(dfBody);
+  const int ni = mesh.num_interior_faces();
+  for (std::size_t j = 0; j < wall_faces_.size(); ++j) {
+    const int f = wall_faces_[j];
+    const double p = pressure[sz(f - ni)] - p_ref;
+    const Vec3 df = p * mesh.face_area[sz(f)] * mesh.face_normal[sz(f)];
+    out.force_mesh += df;
+    moment += (mesh.face_centroid[sz(f)] - axes.cg_mesh).cross(df);
+    if (mode_shapes.empty()) continue;
+    const Vec3 df_body = axes.body_from_mesh * df;
+    for (std::size_t i = 0; i < mode_shapes.size(); ++i)
+      out.generalised[static_cast<Eigen::Index>(i)] += mode_shapes[i][j].dot(df_body);
   }
-  out.forceBody = axes.bodyFromMesh * out.forceMesh;
+  out.force_body = axes.body_from_mesh * out.force_mesh;
   // A proper rotation maps cross products to cross products; a reflection (det -1) flips them.
-  out.momentBody = axes.bodyFromMesh.determinant() * (axes.bodyFromMesh * moment);
+  out.moment_body = axes.body_from_mesh.determinant() * (axes.body_from_mesh * moment);
   return out;
 }
 

@@ -1,4 +1,4 @@
-#include "ff/cfd/sweep.hpp"
+#include <flexflight/cfd/sweep.hpp>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -14,7 +14,7 @@ namespace ff::cfd {
 namespace {
 
 /// Slope and intercept of the least-squares line y = a + b x.
-Eigen::Vector2d fitLine(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+Eigen::Vector2d fit_line(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
   Eigen::MatrixXd a(x.size(), 2);
   a.col(0).setOnes();
   a.col(1) = x;
@@ -23,7 +23,7 @@ Eigen::Vector2d fitLine(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
 
 }  // namespace
 
-ModelRow fitModelRow(double mach, const std::vector<SweepPoint>& points) {
+ModelRow fit_model_row(double mach, const std::vector<SweepPoint>& points) {
   std::vector<const SweepPoint*> pts;
   for (const auto& p : points)
     if (p.mach == mach) pts.push_back(&p);
@@ -32,7 +32,7 @@ ModelRow fitModelRow(double mach, const std::vector<SweepPoint>& points) {
   std::set<double> angles, squares;
   for (Eigen::Index i = 0; i < n; ++i) {
     const SweepPoint& p = *pts[static_cast<std::size_t>(i)];
-    s(i) = std::sin(p.alphaDeg * std::numbers::pi / 180.0);
+    s(i) = std::sin(p.alpha_deg * std::numbers::pi / 180.0);
     s2(i) = s(i) * s(i);
     angles.insert(s(i));
     squares.insert(s2(i));
@@ -49,39 +49,39 @@ ModelRow fitModelRow(double mach, const std::vector<SweepPoint>& points) {
   ModelRow row;
   row.mach = mach;
   if (squares.size() >= 2) {
-    const Eigen::Vector2d fx = fitLine(s2, cx);
+    const Eigen::Vector2d fx = fit_line(s2, cx);
     row.cx0 = fx[0];
     row.cx2 = fx[1];
   } else {
     row.cx0 = cx.mean();
     row.cx2 = 0.0;
   }
-  row.cna = fitLine(s, cn)[1];
-  row.cma = fitLine(s, cm)[1];
+  row.cna = fit_line(s, cn)[1];
+  row.cma = fit_line(s, cm)[1];
   return row;
 }
 
-std::vector<SweepPoint> runSweep(const CaseSetup& setup, std::ostream& log) {
-  const Mesh mesh = Mesh::read(setup.mesh.string(), meshOptions(setup));
+std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log) {
+  const Mesh mesh = Mesh::read(setup.mesh.string(), mesh_options(setup));
   ThreadPool pool(setup.threads);
   std::vector<double> machs =
-      setup.sweepMach.empty() ? std::vector<double>{setup.mach} : setup.sweepMach;
+      setup.sweep_mach.empty() ? std::vector<double>{setup.mach} : setup.sweep_mach;
   std::vector<double> alphas =
-      setup.sweepAlphaDeg.empty() ? std::vector<double>{setup.alphaDeg} : setup.sweepAlphaDeg;
+      setup.sweep_alpha_deg.empty() ? std::vector<double>{setup.alpha_deg} : setup.sweep_alpha_deg;
   std::vector<SweepPoint> points;
   for (double m : machs)
     for (double a : alphas) {
       CaseSetup s = setup;
       s.mach = m;
-      s.alphaDeg = a;
+      s.alpha_deg = a;
       std::ostringstream tag;
       tag << setup.output << "_M" << m << "_a" << a;
       s.output = tag.str();
       log << "sweep point Mach " << m << ", alpha " << a << " deg\n";
-      points.push_back({m, a, runCase(s, mesh, pool, log)});
+      points.push_back({m, a, run_case(s, mesh, pool, log)});
     }
   std::ostringstream ref;
-  const Vec3& mc = setup.reference.momentCenter;
+  const Vec3& mc = setup.reference.moment_center;
   ref << "reference: area S = " << setup.reference.area
       << " m2, length d = ref_length = " << setup.reference.length << " m, moment centre (" << mc[0]
       << ", " << mc[1] << ", " << mc[2]
@@ -92,22 +92,22 @@ std::vector<SweepPoint> runSweep(const CaseSetup& setup, std::ostream& log) {
   const std::vector<std::string> comments{
       "Written by a flexflight-cfd sweep: CX0, CX2, CNa, Cma fitted over alpha per Mach.",
       ref.str(), gas.str(), "Cmq, Clp, Cld, CNpa, Cmpa, xcp: not computed by a steady sweep (0)."};
-  if (!writeSweepTables(setup.output, points, comments))
+  if (!write_sweep_tables(setup.output, points, comments))
     log << "sweep: fewer than two angles of attack per Mach number, so no " << setup.output
         << "_coefficients.csv\n";
   return points;
 }
 
-bool writeSweepTables(const std::string& output, const std::vector<SweepPoint>& points,
-                      const std::vector<std::string>& comments) {
+bool write_sweep_tables(const std::string& output, const std::vector<SweepPoint>& points,
+                        const std::vector<std::string>& comments) {
   std::ofstream sweep(output + "_sweep.csv");
   sweep << std::setprecision(10)
         << "mach,alpha_deg,iterations,orders,converged,CD,CL,CFx,CFy,CFz,CMx,CMy,CMz\n";
   std::set<double> machs;
   for (const auto& p : points) {
     const auto& f = p.result.forces;
-    sweep << p.mach << ',' << p.alphaDeg << ',' << p.result.steady.iterations << ','
-          << p.result.steady.ordersDropped << ',' << (p.result.steady.converged ? 1 : 0) << ','
+    sweep << p.mach << ',' << p.alpha_deg << ',' << p.result.steady.iterations << ','
+          << p.result.steady.orders_dropped << ',' << (p.result.steady.converged ? 1 : 0) << ','
           << f.cd << ',' << f.cl << ',' << f.cf[0] << ',' << f.cf[1] << ',' << f.cf[2] << ','
           << f.cm[0] << ',' << f.cm[1] << ',' << f.cm[2] << '\n';
     machs.insert(p.mach);
@@ -115,7 +115,7 @@ bool writeSweepTables(const std::string& output, const std::vector<SweepPoint>& 
   if (!sweep) throw std::runtime_error("cannot write " + output + "_sweep.csv");
   std::vector<ModelRow> rows;
   try {
-    for (double m : machs) rows.push_back(fitModelRow(m, points));  // Mach increasing
+    for (double m : machs) rows.push_back(fit_model_row(m, points));  // Mach increasing
   } catch (const std::runtime_error&) {
     return false;
   }

@@ -1,4 +1,4 @@
-#include "ff/cfd/thread_pool.hpp"
+#include <flexflight/cfd/thread_pool.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -17,7 +17,7 @@ constexpr int kBusyPolls = 100;  // a few microseconds of pause instructions
 constexpr auto kYieldFor = std::chrono::microseconds(50);
 
 template <class T, class Pred>
-void spinThenWait(const std::atomic<T>& value, Pred ready) {
+void spin_then_wait(const std::atomic<T>& value, Pred ready) {
   T seen = value.load(std::memory_order_acquire);
   for (int i = 0; i < kBusyPolls; ++i) {
     if (ready(seen)) return;
@@ -40,7 +40,7 @@ void spinThenWait(const std::atomic<T>& value, Pred ready) {
 
 ThreadPool::ThreadPool(int threads)
     : threads_(std::max(1, threads)), shares_(static_cast<std::size_t>(threads_)) {
-  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { workerLoop(t); });
+  for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { worker_loop(t); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -60,14 +60,14 @@ void ThreadPool::run(const std::function<void(int)>& task) {
   generation_.fetch_add(1, std::memory_order_release);  // publishes task_ and pending_
   generation_.notify_all();
   task(0);
-  spinThenWait(pending_, [](int p) { return p == 0; });
+  spin_then_wait(pending_, [](int p) { return p == 0; });
   task_ = nullptr;
 }
 
-void ThreadPool::workerLoop(int index) {
+void ThreadPool::worker_loop(int index) {
   unsigned seen = 0;
   for (;;) {
-    spinThenWait(generation_, [&](unsigned g) { return g != seen; });
+    spin_then_wait(generation_, [&](unsigned g) { return g != seen; });
     seen = generation_.load(std::memory_order_acquire);
     if (stop_.load(std::memory_order_acquire)) return;
     (*task_)(index);

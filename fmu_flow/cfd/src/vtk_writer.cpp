@@ -1,4 +1,4 @@
-#include "ff/cfd/vtk_writer.hpp"
+#include <flexflight/cfd/vtk_writer.hpp>
 
 #include <array>
 #include <fstream>
@@ -16,8 +16,8 @@ std::ofstream open(const std::string& path) {
 }
 
 template <class F>
-void dataArray(std::ofstream& out, const char* type, const char* name, int components, int n,
-               F value) {
+void data_array(std::ofstream& out, const char* type, const char* name, int components, int n,
+                F value) {
   out << "<DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
       << components << "\" format=\"ascii\">\n";
   for (int i = 0; i < n; ++i) {
@@ -29,79 +29,79 @@ void dataArray(std::ofstream& out, const char* type, const char* name, int compo
 
 void points(std::ofstream& out, const Mesh& mesh) {
   out << "<Points>\n";
-  dataArray(out, "Float64", "Points", 3, static_cast<int>(mesh.nodes.size()),
-            [&](std::ofstream& o, int i) {
-              o << mesh.nodes[static_cast<std::size_t>(i)][0] << ' '
-                << mesh.nodes[static_cast<std::size_t>(i)][1] << ' '
-                << mesh.nodes[static_cast<std::size_t>(i)][2];
-            });
+  data_array(out, "Float64", "Points", 3, static_cast<int>(mesh.nodes.size()),
+             [&](std::ofstream& o, int i) {
+               o << mesh.nodes[static_cast<std::size_t>(i)][0] << ' '
+                 << mesh.nodes[static_cast<std::size_t>(i)][1] << ' '
+                 << mesh.nodes[static_cast<std::size_t>(i)][2];
+             });
   out << "</Points>\n";
 }
 
 }  // namespace
 
-void writeVolumeVtu(const std::string& path, const Mesh& mesh, const Gas& gas,
-                    const StateField& w) {
+void write_volume_vtu(const std::string& path, const Mesh& mesh, const Gas& gas,
+                      const StateField& w) {
   std::ofstream out = open(path);
-  const int nc = mesh.numCells();
+  const int nc = mesh.num_cells();
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
          "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
       << mesh.nodes.size() << "\" NumberOfCells=\"" << nc << "\">\n";
   points(out, mesh);
   out << "<Cells>\n";
   // VTK wedges have the first triangle's normal pointing away from the second: reverse it.
-  dataArray(out, "Int64", "connectivity", 1, nc, [&](std::ofstream& o, int c) {
-    const int* n = mesh.cellNodes.data() + mesh.cellNodeStart[c];
-    const int count = mesh.cellNodeStart[c + 1] - mesh.cellNodeStart[c];
-    if (mesh.cellType[c] == CellType::Prism) {
+  data_array(out, "Int64", "connectivity", 1, nc, [&](std::ofstream& o, int c) {
+    const int* n = mesh.cell_nodes.data() + mesh.cell_node_start[c];
+    const int count = mesh.cell_node_start[c + 1] - mesh.cell_node_start[c];
+    if (mesh.cell_type[c] == CellType::Prism) {
       o << n[0] << ' ' << n[2] << ' ' << n[1] << ' ' << n[3] << ' ' << n[5] << ' ' << n[4];
       return;
     }
     for (int k = 0; k < count; ++k) o << n[k] << (k + 1 < count ? " " : "");
   });
-  dataArray(out, "Int64", "offsets", 1, nc,
-            [&](std::ofstream& o, int c) { o << mesh.cellNodeStart[c + 1]; });
-  dataArray(out, "UInt8", "types", 1, nc, [&](std::ofstream& o, int c) {
+  data_array(out, "Int64", "offsets", 1, nc,
+             [&](std::ofstream& o, int c) { o << mesh.cell_node_start[c + 1]; });
+  data_array(out, "UInt8", "types", 1, nc, [&](std::ofstream& o, int c) {
     static constexpr std::array<int, 4> vtk{10, 14, 13, 12};  // tet, pyramid, wedge, hex
-    o << vtk[static_cast<std::size_t>(mesh.cellType[c])];
+    o << vtk[static_cast<std::size_t>(mesh.cell_type[c])];
   });
   out << "</Cells>\n<CellData Scalars=\"pressure\" Vectors=\"velocity\">\n";
-  dataArray(out, "Float64", "density", 1, nc, [&](std::ofstream& o, int c) { o << w[c][0]; });
-  dataArray(out, "Float64", "velocity", 3, nc,
-            [&](std::ofstream& o, int c) { o << w[c][1] << ' ' << w[c][2] << ' ' << w[c][3]; });
-  dataArray(out, "Float64", "pressure", 1, nc, [&](std::ofstream& o, int c) { o << w[c][4]; });
-  dataArray(out, "Float64", "mach", 1, nc, [&](std::ofstream& o, int c) {
-    o << w[c].segment<3>(1).norm() / gas.soundSpeed(w[c]);
+  data_array(out, "Float64", "density", 1, nc, [&](std::ofstream& o, int c) { o << w[c][0]; });
+  data_array(out, "Float64", "velocity", 3, nc,
+             [&](std::ofstream& o, int c) { o << w[c][1] << ' ' << w[c][2] << ' ' << w[c][3]; });
+  data_array(out, "Float64", "pressure", 1, nc, [&](std::ofstream& o, int c) { o << w[c][4]; });
+  data_array(out, "Float64", "mach", 1, nc, [&](std::ofstream& o, int c) {
+    o << w[c].segment<3>(1).norm() / gas.sound_speed(w[c]);
   });
-  dataArray(out, "Int64", "element", 1, nc,
-            [&](std::ofstream& o, int c) { o << mesh.elementTag[c]; });
+  data_array(out, "Int64", "element", 1, nc,
+             [&](std::ofstream& o, int c) { o << mesh.element_tag[c]; });
   out << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
-void writeSurfaceVtp(const std::string& path, const Mesh& mesh, const std::vector<double>& pb,
-                     double pInf, double qInf) {
+void write_surface_vtp(const std::string& path, const Mesh& mesh, const std::vector<double>& pb,
+                       double p_inf, double q_inf) {
   std::ofstream out = open(path);
-  const int ni = mesh.numInteriorFaces();
-  const int nb = mesh.numBoundaryFaces();
+  const int ni = mesh.num_interior_faces();
+  const int nb = mesh.num_boundary_faces();
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
          "byte_order=\"LittleEndian\">\n<PolyData>\n<Piece NumberOfPoints=\""
       << mesh.nodes.size() << "\" NumberOfPolys=\"" << nb << "\">\n";
   points(out, mesh);
   out << "<Polys>\n";
-  dataArray(out, "Int64", "connectivity", 1, nb, [&](std::ofstream& o, int b) {
+  data_array(out, "Int64", "connectivity", 1, nb, [&](std::ofstream& o, int b) {
     const int f = ni + b;
-    for (int k = mesh.faceNodeStart[f]; k < mesh.faceNodeStart[f + 1]; ++k)
-      o << mesh.faceNodes[k] << (k + 1 < mesh.faceNodeStart[f + 1] ? " " : "");
+    for (int k = mesh.face_node_start[f]; k < mesh.face_node_start[f + 1]; ++k)
+      o << mesh.face_nodes[k] << (k + 1 < mesh.face_node_start[f + 1] ? " " : "");
   });
-  dataArray(out, "Int64", "offsets", 1, nb, [&](std::ofstream& o, int b) {
-    o << mesh.faceNodeStart[ni + b + 1] - mesh.faceNodeStart[ni];
+  data_array(out, "Int64", "offsets", 1, nb, [&](std::ofstream& o, int b) {
+    o << mesh.face_node_start[ni + b + 1] - mesh.face_node_start[ni];
   });
   out << "</Polys>\n<CellData Scalars=\"pressure\">\n";
-  dataArray(out, "Float64", "pressure", 1, nb, [&](std::ofstream& o, int b) { o << pb[b]; });
-  dataArray(out, "Float64", "cp", 1, nb,
-            [&](std::ofstream& o, int b) { o << (pb[b] - pInf) / qInf; });
-  dataArray(out, "Int32", "patch", 1, nb,
-            [&](std::ofstream& o, int b) { o << mesh.facePatch[ni + b]; });
+  data_array(out, "Float64", "pressure", 1, nb, [&](std::ofstream& o, int b) { o << pb[b]; });
+  data_array(out, "Float64", "cp", 1, nb,
+             [&](std::ofstream& o, int b) { o << (pb[b] - p_inf) / q_inf; });
+  data_array(out, "Int32", "patch", 1, nb,
+             [&](std::ofstream& o, int b) { o << mesh.face_patch[ni + b]; });
   out << "</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
 }
 

@@ -1,4 +1,4 @@
-#include "ff/motion/elastic_deformer.hpp"
+#include <flexflight/motion/elastic_deformer.hpp>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -10,13 +10,13 @@ namespace ff::motion {
 namespace {
 std::size_t at(int i) { return static_cast<std::size_t>(i); }
 
-Mat3 rotationMatrix(const Vec3& theta) {
+Mat3 rotation_matrix(const Vec3& theta) {
   const double angle = theta.norm();
   if (angle == 0.0) return Mat3::Identity();
   return Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
 }
 
-Mat3 crossMatrix(const Vec3& w) {
+Mat3 cross_matrix(const Vec3& w) {
   Mat3 m;
   m << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
   return m;
@@ -30,14 +30,14 @@ ElasticDeformer::ElasticDeformer(const ff::cfd::Mesh& mesh, const BodyPlacement&
   // 0 interior, 1 fixed boundary, 2 wall; nodal areas from the boundary faces.
   std::vector<int> kind(n, 0);
   std::vector<double> area(n, 0.0);
-  for (int f = mesh.numInteriorFaces(); f < mesh.numFaces(); ++f) {
-    const auto& patch = mesh.patches[at(mesh.facePatch[at(f)])];
+  for (int f = mesh.num_interior_faces(); f < mesh.num_faces(); ++f) {
+    const auto& patch = mesh.patches[at(mesh.face_patch[at(f)])];
     const int wall = patch.type == ff::cfd::BcType::SlipWall ? 2 : 1;
-    const int b = mesh.faceNodeStart[at(f)], e = mesh.faceNodeStart[at(f) + 1];
+    const int b = mesh.face_node_start[at(f)], e = mesh.face_node_start[at(f) + 1];
     for (int k = b; k < e; ++k) {
-      const auto node = at(mesh.faceNodes[at(k)]);
+      const auto node = at(mesh.face_nodes[at(k)]);
       kind[node] = std::max(kind[node], wall);
-      area[node] += mesh.faceArea[at(f)] / (e - b);
+      area[node] += mesh.face_area[at(f)] / (e - b);
     }
   }
   std::vector<Vec3> sources;
@@ -46,7 +46,7 @@ ElasticDeformer::ElasticDeformer(const ff::cfd::Mesh& mesh, const BodyPlacement&
   for (int pass : {2, 1})
     for (std::size_t i = 0; i < n; ++i) {
       if (kind[i] != pass) continue;
-      (pass == 2 ? wallNodes_ : fixedNodes_).push_back(static_cast<int>(i));
+      (pass == 2 ? wall_nodes_ : fixed_nodes_).push_back(static_cast<int>(i));
       sources.push_back(mesh.nodes[i]);
       areas.push_back(area[i]);
       if (pass == 2) {
@@ -56,26 +56,26 @@ ElasticDeformer::ElasticDeformer(const ff::cfd::Mesh& mesh, const BodyPlacement&
     }
   for (std::size_t i = 0; i < n; ++i)
     if (kind[i] == 0) {
-      interiorNodes_.push_back(static_cast<int>(i));
-      interiorPoints_.push_back(mesh.nodes[i]);
+      interior_nodes_.push_back(static_cast<int>(i));
+      interior_points_.push_back(mesh.nodes[i]);
     }
-  if (wallNodes_.empty()) throw std::invalid_argument("mesh motion: the mesh has no wall patch");
+  if (wall_nodes_.empty()) throw std::invalid_argument("mesh motion: the mesh has no wall patch");
   idw_ = std::make_unique<IdwInterpolation>(std::move(sources), std::move(areas),
-                                            options_.lDefFactor * (hi - lo).norm(), options_.idw);
+                                            options_.l_def_factor * (hi - lo).norm(), options_.idw);
   if (modal != nullptr) {
     std::vector<Vec3> body;
-    body.reserve(wallNodes_.size());
-    for (int i : wallNodes_)
-      body.push_back(placement_.bodyFromMesh * (mesh.nodes[at(i)] - placement_.noseMesh));
+    body.reserve(wall_nodes_.size());
+    for (int i : wall_nodes_)
+      body.push_back(placement_.body_from_mesh * (mesh.nodes[at(i)] - placement_.nose_mesh));
     modal_ = std::make_unique<ModalSurface>(*modal, body);
   }
-  if (options_.checkValidity) validity_ = std::make_unique<MeshValidity>(mesh, mesh.nodes);
+  if (options_.check_validity) validity_ = std::make_unique<MeshValidity>(mesh, mesh.nodes);
 }
 
 const DeformedMesh& ElasticDeformer::deform(const SurfaceMotion& wall) {
-  const std::size_t nw = wallNodes_.size(), nf = fixedNodes_.size();
+  const std::size_t nw = wall_nodes_.size(), nf = fixed_nodes_.size();
   if (wall.displacement.size() != nw || wall.rotation.size() != nw || wall.velocity.size() != nw ||
-      wall.angularVelocity.size() != nw)
+      wall.angular_velocity.size() != nw)
     throw std::invalid_argument("mesh motion: one wall motion entry per wall node needed");
   AffineField disp, vel;
   disp.vector = wall.displacement;
@@ -84,40 +84,40 @@ const DeformedMesh& ElasticDeformer::deform(const SurfaceMotion& wall) {
   vel.vector.resize(nw + nf, Vec3::Zero());
   disp.matrix.assign(nw + nf, Mat3::Zero());
   vel.matrix.assign(nw + nf, Mat3::Zero());
-  result_.maxWallDisplacement = 0.0;
+  result_.max_wall_displacement = 0.0;
   for (std::size_t i = 0; i < nw; ++i) {
-    disp.matrix[i] = rotationMatrix(wall.rotation[i]) - Mat3::Identity();
-    vel.matrix[i] = crossMatrix(wall.angularVelocity[i]);
-    result_.maxWallDisplacement =
-        std::max(result_.maxWallDisplacement, wall.displacement[i].norm());
+    disp.matrix[i] = rotation_matrix(wall.rotation[i]) - Mat3::Identity();
+    vel.matrix[i] = cross_matrix(wall.angular_velocity[i]);
+    result_.max_wall_displacement =
+        std::max(result_.max_wall_displacement, wall.displacement[i].norm());
   }
-  result_.alpha = idw_->lukeAlpha(disp.vector);
-  idw_->setAlpha(result_.alpha);
-  idw_->setFields({disp, vel});
+  result_.alpha = idw_->luke_alpha(disp.vector);
+  idw_->set_alpha(result_.alpha);
+  idw_->set_fields({disp, vel});
   std::vector<std::vector<Vec3>> out;
-  idw_->evaluate(interiorPoints_, out, direct_);
+  idw_->evaluate(interior_points_, out, direct_);
   result_.nodes = mesh_->nodes;
   result_.velocity.assign(mesh_->nodes.size(), Vec3::Zero());
   for (std::size_t i = 0; i < nw; ++i) {
-    result_.nodes[at(wallNodes_[i])] += wall.displacement[i];
-    result_.velocity[at(wallNodes_[i])] = wall.velocity[i];
+    result_.nodes[at(wall_nodes_[i])] += wall.displacement[i];
+    result_.velocity[at(wall_nodes_[i])] = wall.velocity[i];
   }
-  for (std::size_t k = 0; k < interiorNodes_.size(); ++k) {
-    result_.nodes[at(interiorNodes_[k])] += out[0][k];
-    result_.velocity[at(interiorNodes_[k])] = out[1][k];
+  for (std::size_t k = 0; k < interior_nodes_.size(); ++k) {
+    result_.nodes[at(interior_nodes_[k])] += out[0][k];
+    result_.velocity[at(interior_nodes_[k])] = out[1][k];
   }
   if (validity_) validity_->require(result_.nodes);
   return result_;
 }
 
-const DeformedMesh& ElasticDeformer::deformModal(const Eigen::VectorXd& q,
-                                                 const Eigen::VectorXd& qdot) {
+const DeformedMesh& ElasticDeformer::deform_modal(const Eigen::VectorXd& q,
+                                                  const Eigen::VectorXd& qdot) {
   if (!modal_) throw std::logic_error("mesh motion: no modal data given to the deformer");
   SurfaceMotion m;
   modal_->evaluate(q, qdot, m);
-  const Mat3 meshFromBody = placement_.bodyFromMesh.transpose();
-  for (auto* field : {&m.displacement, &m.rotation, &m.velocity, &m.angularVelocity})
-    for (Vec3& v : *field) v = meshFromBody * v;
+  const Mat3 mesh_from_body = placement_.body_from_mesh.transpose();
+  for (auto* field : {&m.displacement, &m.rotation, &m.velocity, &m.angular_velocity})
+    for (Vec3& v : *field) v = mesh_from_body * v;
   return deform(m);
 }
 

@@ -1,4 +1,4 @@
-#include "ff/motion/idw_interpolation.hpp"
+#include <flexflight/motion/idw_interpolation.hpp>
 
 #include <algorithm>
 #include <array>
@@ -30,13 +30,13 @@ Eigen::Vector3d apply(const Vec12& v, const Eigen::Vector3d& r) {
 }  // namespace
 
 IdwInterpolation::IdwInterpolation(std::vector<Eigen::Vector3d> sources, std::vector<double> areas,
-                                   double lDef, IdwParameters params)
+                                   double l_def, IdwParameters params)
     : sources_(std::move(sources)),
       areas_(std::move(areas)),
-      lDef_(lDef),
+      l_def_(l_def),
       params_(params),
-      tree_(sources_, areas_, params.leafSize) {
-  if (!(lDef_ > 0.0)) throw std::invalid_argument("IDW: L_def must be > 0");
+      tree_(sources_, areas_, params.leaf_size) {
+  if (!(l_def_ > 0.0)) throw std::invalid_argument("IDW: L_def must be > 0");
   if (params_.a < 1 || params_.b < params_.a)
     throw std::invalid_argument("IDW: exponents need 1 <= a <= b");
   const auto& order = tree_.order();
@@ -50,7 +50,7 @@ IdwInterpolation::IdwInterpolation(std::vector<Eigen::Vector3d> sources, std::ve
   }
 }
 
-double IdwInterpolation::lukeAlpha(const std::vector<Eigen::Vector3d>& s) const {
+double IdwInterpolation::luke_alpha(const std::vector<Eigen::Vector3d>& s) const {
   if (s.size() != sources_.size()) throw std::invalid_argument("IDW: one displacement a source");
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   double area = 0.0;
@@ -61,26 +61,26 @@ double IdwInterpolation::lukeAlpha(const std::vector<Eigen::Vector3d>& s) const 
   mean /= area;
   double spread = 0.0;
   for (const auto& v : s) spread = std::max(spread, (v - mean).norm());
-  return params_.eta * spread / lDef_;
+  return params_.eta * spread / l_def_;
 }
 
 double IdwInterpolation::weight(double area, double d) const {
-  const double t = lDef_ / d;
+  const double t = l_def_ / d;
   return area * (ipow(t, params_.a) + ipow(alpha_ * t, params_.b));
 }
 
-void IdwInterpolation::setFields(const std::vector<AffineField>& fields) {
-  numFields_ = static_cast<int>(fields.size());
+void IdwInterpolation::set_fields(const std::vector<AffineField>& fields) {
+  num_fields_ = static_cast<int>(fields.size());
   const auto nf = fields.size();
   const std::size_t n = sources_.size();
-  sourceData_.assign(n * nf, Vec12::Zero());
+  source_data_.assign(n * nf, Vec12::Zero());
   for (std::size_t f = 0; f < nf; ++f) {
     const AffineField& field = fields[f];
     if (field.vector.size() != n || (!field.matrix.empty() && field.matrix.size() != n))
       throw std::invalid_argument("IDW: a field needs one entry per source");
     for (std::size_t j = 0; j < n; ++j) {
       const auto i = at(tree_.order()[j]);
-      Vec12& d = sourceData_[j * nf + f];
+      Vec12& d = source_data_[j * nf + f];
       Eigen::Vector3d k = field.vector[i];
       if (!field.matrix.empty()) {
         const Eigen::Matrix3d& m = field.matrix[i];
@@ -97,7 +97,7 @@ void IdwInterpolation::setFields(const std::vector<AffineField>& fields) {
   dipole_.assign(cl.size() * nf * 3, Vec12::Zero());
   const bool quad = params_.order >= 2;
   quadrupole_.assign(quad ? cl.size() * nf * 6 : 0, Vec12::Zero());
-  areaQuadrupole_.assign(quad ? cl.size() * 6 : 0, 0.0);
+  area_quadrupole_.assign(quad ? cl.size() * 6 : 0, 0.0);
   static constexpr std::array<int, 6> qj{0, 1, 2, 0, 0, 1}, qk{0, 1, 2, 1, 2, 2};
   for (std::size_t c = cl.size(); c-- > 0;) {
     const SourceCluster& cluster = cl[c];
@@ -105,11 +105,11 @@ void IdwInterpolation::setFields(const std::vector<AffineField>& fields) {
       Vec12& mono = monopole_[c * nf + f];
       Vec12* dip = &dipole_[(c * nf + f) * 3];
       Vec12* qu = quad ? &quadrupole_[(c * nf + f) * 6] : nullptr;
-      double* aq = quad ? &areaQuadrupole_[c * 6] : nullptr;
+      double* aq = quad ? &area_quadrupole_[c * 6] : nullptr;
       if (cluster.left < 0) {
         for (int k = cluster.begin; k < cluster.end; ++k) {
           const auto i = at(k);
-          const Vec12 v = sa_[i] * sourceData_[i * nf + f];
+          const Vec12 v = sa_[i] * source_data_[i * nf + f];
           const Eigen::Vector3d arm = Eigen::Vector3d(sx_[i], sy_[i], sz_[i]) - cluster.centroid;
           mono += v;
           for (int j = 0; j < 3; ++j) dip[j] += arm[j] * v;
@@ -135,24 +135,24 @@ void IdwInterpolation::setFields(const std::vector<AffineField>& fields) {
         for (std::size_t m = 0; m < 6; ++m) {
           const int j = qj[m], k = qk[m];
           qu[m] += cq[m] + shift[j] * cd[k] + shift[k] * cd[j] + shift[j] * shift[k] * cm;
-          if (f == 0) aq[m] += areaQuadrupole_[ch * 6 + m] + shift[j] * shift[k] * cl[ch].area;
+          if (f == 0) aq[m] += area_quadrupole_[ch * 6 + m] + shift[j] * shift[k] * cl[ch].area;
         }
       }
     }
   }
 }
 
-void IdwInterpolation::addSources(const Eigen::Vector3d& r, int first, int last, double& den,
-                                  std::vector<Vec12>& num, int& exact) const {
+void IdwInterpolation::add_sources(const Eigen::Vector3d& r, int first, int last, double& den,
+                                   std::vector<Vec12>& num, int& exact) const {
   // In chunks: the weights as SIMD array expressions, then the accumulation.
   constexpr int chunk = 64;
   using Arr = Eigen::Array<double, Eigen::Dynamic, 1, 0, chunk, 1>;
   using Map = Eigen::Map<const Eigen::ArrayXd>;
-  const auto nf = static_cast<std::size_t>(numFields_);
+  const auto nf = static_cast<std::size_t>(num_fields_);
   const int a = params_.a, b = params_.b;
-  const double la = ipow(lDef_, a);
-  const double lb = ipow(alpha_ * lDef_, b);
-  const double tiny2 = 1e-24 * lDef_ * lDef_;
+  const double la = ipow(l_def_, a);
+  const double lb = ipow(alpha_ * l_def_, b);
+  const double tiny2 = 1e-24 * l_def_ * l_def_;
   for (int base = first; base < last; base += chunk) {
     const int m = std::min(chunk, last - base);
     const auto o = at(base);
@@ -176,21 +176,21 @@ void IdwInterpolation::addSources(const Eigen::Vector3d& r, int first, int last,
     }
     for (int k = 0; k < m; ++k) {
       den += w[k];
-      const Vec12* src = &sourceData_[(o + at(k)) * nf];
+      const Vec12* src = &source_data_[(o + at(k)) * nf];
       for (std::size_t f = 0; f < nf; ++f) num[f] += w[k] * src[f];
     }
   }
 }
 
-void IdwInterpolation::addExpansion(const Eigen::Vector3d& r, int ci, double& den,
-                                    std::vector<Vec12>& num) const {
+void IdwInterpolation::add_expansion(const Eigen::Vector3d& r, int ci, double& den,
+                                     std::vector<Vec12>& num) const {
   // Monopole + dipole: phi(|r - p|) ~ phi(D) - phi'(D) e.(p - c) / D.
-  const auto nf = static_cast<std::size_t>(numFields_);
+  const auto nf = static_cast<std::size_t>(num_fields_);
   const auto c = at(ci);
   const SourceCluster& cluster = tree_.clusters()[c];
   const Eigen::Vector3d e = r - cluster.centroid;
   const double inv = 1.0 / e.norm();
-  const double pa = ipow(lDef_ * inv, params_.a), pb = ipow(alpha_ * lDef_ * inv, params_.b);
+  const double pa = ipow(l_def_ * inv, params_.a), pb = ipow(alpha_ * l_def_ * inv, params_.b);
   const double phi = pa + pb;
   const double g = (params_.a * pa + params_.b * pb) * inv * inv;  // -phi'(D) / D
   if (params_.order < 2) {
@@ -211,7 +211,7 @@ void IdwInterpolation::addExpansion(const Eigen::Vector3d& r, int ci, double& de
                                  h1 * e[0] * e[1] * inv2,
                                  h1 * e[0] * e[2] * inv2,
                                  h1 * e[1] * e[2] * inv2};
-  const double* aq = &areaQuadrupole_[c * 6];
+  const double* aq = &area_quadrupole_[c * 6];
   double dq = cluster.area * phi;
   for (std::size_t m = 0; m < 6; ++m) dq += hq[m] * aq[m];
   den += dq;
@@ -224,8 +224,8 @@ void IdwInterpolation::addExpansion(const Eigen::Vector3d& r, int ci, double& de
   }
 }
 
-void IdwInterpolation::interactionLists(const Eigen::Vector3d& centre, double radius,
-                                        std::vector<int>& far, std::vector<int>& near) const {
+void IdwInterpolation::interaction_lists(const Eigen::Vector3d& centre, double radius,
+                                         std::vector<int>& far, std::vector<int>& near) const {
   // A cluster is far for the whole block when radius_c < theta (D - radius_block): then every
   // point of the block sees it within the opening angle.
   far.clear();
@@ -253,33 +253,33 @@ void IdwInterpolation::interactionLists(const Eigen::Vector3d& centre, double ra
 void IdwInterpolation::store(const Eigen::Vector3d& r, std::size_t k, double den,
                              const std::vector<Vec12>& num, int exact,
                              std::vector<std::vector<Eigen::Vector3d>>& out) const {
-  const auto nf = static_cast<std::size_t>(numFields_);
+  const auto nf = static_cast<std::size_t>(num_fields_);
   for (std::size_t f = 0; f < nf; ++f)
-    out[f][k] = exact >= 0 ? apply(sourceData_[at(exact) * nf + f], r) : apply(num[f], r) / den;
+    out[f][k] = exact >= 0 ? apply(source_data_[at(exact) * nf + f], r) : apply(num[f], r) / den;
 }
 
-void IdwInterpolation::evaluateDirect(const std::vector<Eigen::Vector3d>& points,
-                                      std::vector<std::vector<Eigen::Vector3d>>& out,
-                                      std::size_t first, std::size_t last) const {
-  std::vector<Vec12> num(static_cast<std::size_t>(numFields_));
+void IdwInterpolation::evaluate_direct(const std::vector<Eigen::Vector3d>& points,
+                                       std::vector<std::vector<Eigen::Vector3d>>& out,
+                                       std::size_t first, std::size_t last) const {
+  std::vector<Vec12> num(static_cast<std::size_t>(num_fields_));
   const int n = static_cast<int>(sources_.size());
   for (std::size_t k = first; k < last; ++k) {
     for (auto& v : num) v.setZero();
     double den = 0.0;
     int exact = -1;
-    addSources(points[k], 0, n, den, num, exact);
+    add_sources(points[k], 0, n, den, num, exact);
     store(points[k], k, den, num, exact, out);
   }
 }
 
-void IdwInterpolation::evaluateBlock(const std::vector<Eigen::Vector3d>& points,
-                                     const SourceTree& blocks, int leaf,
-                                     std::vector<std::vector<Eigen::Vector3d>>& out) const {
+void IdwInterpolation::evaluate_block(const std::vector<Eigen::Vector3d>& points,
+                                      const SourceTree& blocks, int leaf,
+                                      std::vector<std::vector<Eigen::Vector3d>>& out) const {
   thread_local std::vector<int> far, near;
   thread_local std::vector<Vec12> num;
-  num.resize(static_cast<std::size_t>(numFields_));
+  num.resize(static_cast<std::size_t>(num_fields_));
   const SourceCluster& block = blocks.clusters()[at(leaf)];
-  interactionLists(block.centroid, block.radius, far, near);
+  interaction_lists(block.centroid, block.radius, far, near);
   const auto& cl = tree_.clusters();
   for (int j = block.begin; j < block.end; ++j) {
     const auto k = at(blocks.order()[at(j)]);
@@ -288,16 +288,16 @@ void IdwInterpolation::evaluateBlock(const std::vector<Eigen::Vector3d>& points,
     double den = 0.0;
     int exact = -1;
     for (auto it = near.begin(); it != near.end() && exact < 0; ++it)
-      addSources(r, cl[at(*it)].begin, cl[at(*it)].end, den, num, exact);
+      add_sources(r, cl[at(*it)].begin, cl[at(*it)].end, den, num, exact);
     if (exact < 0)
-      for (int c : far) addExpansion(r, c, den, num);
+      for (int c : far) add_expansion(r, c, den, num);
     store(r, k, den, num, exact, out);
   }
 }
 
 void IdwInterpolation::evaluate(const std::vector<Eigen::Vector3d>& points,
                                 std::vector<std::vector<Eigen::Vector3d>>& out, bool direct) const {
-  out.assign(static_cast<std::size_t>(numFields_),
+  out.assign(static_cast<std::size_t>(num_fields_),
              std::vector<Eigen::Vector3d>(points.size(), Eigen::Vector3d::Zero()));
   const std::size_t n = points.size();
   if (n == 0) return;
@@ -305,25 +305,25 @@ void IdwInterpolation::evaluate(const std::vector<Eigen::Vector3d>& points,
   std::vector<std::thread> pool;
   if (direct || params_.theta <= 0.0) {
     const std::size_t block = 256;
-    const std::size_t numBlocks = (n + block - 1) / block;
+    const std::size_t num_blocks = (n + block - 1) / block;
     for (std::size_t w = 0; w < workers; ++w)
       pool.emplace_back([&, w] {
-        for (std::size_t b = w; b < numBlocks; b += workers)
-          evaluateDirect(points, out, b * block, std::min(n, (b + 1) * block));
+        for (std::size_t b = w; b < num_blocks; b += workers)
+          evaluate_direct(points, out, b * block, std::min(n, (b + 1) * block));
       });
     for (auto& t : pool) t.join();
     return;
   }
   // Blocks of nearby points (leaves of a k-d tree of the points) share one interaction list;
   // interleaved over the workers to balance near-wall (costly) and far (cheap) blocks.
-  const SourceTree blocks(points, std::vector<double>(n, 1.0), std::max(1, params_.blockSize));
+  const SourceTree blocks(points, std::vector<double>(n, 1.0), std::max(1, params_.block_size));
   std::vector<int> leaves;
   for (std::size_t c = 0; c < blocks.clusters().size(); ++c)
     if (blocks.clusters()[c].left < 0) leaves.push_back(static_cast<int>(c));
   for (std::size_t w = 0; w < workers; ++w)
     pool.emplace_back([&, w] {
       for (std::size_t i = w; i < leaves.size(); i += workers)
-        evaluateBlock(points, blocks, leaves[i], out);
+        evaluate_block(points, blocks, leaves[i], out);
     });
   for (auto& t : pool) t.join();
 }

@@ -1,4 +1,4 @@
-#include "ff/motion/mesh_validity.hpp"
+#include <flexflight/motion/mesh_validity.hpp>
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <sstream>
 
-#include "ff/cfd/mesh_geometry.hpp"
+#include <flexflight/cfd/mesh_geometry.hpp>
 
 namespace ff::motion {
 
@@ -50,22 +50,22 @@ const Corners& corners(CellType type) {
 
 }  // namespace
 
-MeshValidity::MeshValidity(const ff::cfd::Mesh& mesh, const std::vector<Vec3>& referenceNodes)
-    : mesh_(&mesh), reference_(referenceNodes) {
-  start_.reserve(at(mesh.numCells()) + 1);
+MeshValidity::MeshValidity(const ff::cfd::Mesh& mesh, const std::vector<Vec3>& reference_nodes)
+    : mesh_(&mesh), reference_(reference_nodes) {
+  start_.reserve(at(mesh.num_cells()) + 1);
   start_.push_back(0);
-  for (int c = 0; c < mesh.numCells(); ++c) {
-    measures(c, reference_, referenceMeasure_);
-    start_.push_back(static_cast<int>(referenceMeasure_.size()));
+  for (int c = 0; c < mesh.num_cells(); ++c) {
+    measures(c, reference_, reference_measure_);
+    start_.push_back(static_cast<int>(reference_measure_.size()));
   }
 }
 
 void MeshValidity::measures(int c, const std::vector<Vec3>& x, std::vector<double>& out) const {
-  const CellType type = mesh_->cellType[at(c)];
-  const int* nodes = &mesh_->cellNodes[at(mesh_->cellNodeStart[at(c)])];
+  const CellType type = mesh_->cell_type[at(c)];
+  const int* nodes = &mesh_->cell_nodes[at(mesh_->cell_node_start[at(c)])];
   std::array<Vec3, 8> p;
-  const auto& topo = ff::cfd::cellTopology(type);
-  for (int k = 0; k < topo.numNodes; ++k) p[at(k)] = x[at(nodes[k])];
+  const auto& topo = ff::cfd::cell_topology(type);
+  for (int k = 0; k < topo.num_nodes; ++k) p[at(k)] = x[at(nodes[k])];
   const Corners& cs = corners(type);
   for (int k = 0; k < cs.count; ++k) {
     const auto& q = cs.c[at(k)];
@@ -74,10 +74,10 @@ void MeshValidity::measures(int c, const std::vector<Vec3>& x, std::vector<doubl
   }
   // Subtetrahedra of the solver's decomposition (node mean, face centroid, face edge).
   Vec3 mean = Vec3::Zero();
-  for (int k = 0; k < topo.numNodes; ++k) mean += p[at(k)];
-  mean /= topo.numNodes;
-  for (int f = 0; f < topo.numFaces; ++f) {
-    const int n = topo.faceSize[at(f)];
+  for (int k = 0; k < topo.num_nodes; ++k) mean += p[at(k)];
+  mean /= topo.num_nodes;
+  for (int f = 0; f < topo.num_faces; ++f) {
+    const int n = topo.face_size[at(f)];
     Vec3 fc = Vec3::Zero();
     for (int k = 0; k < n; ++k) fc += p[at(topo.faces[at(f)][at(k)])];
     fc /= n;
@@ -91,47 +91,48 @@ void MeshValidity::measures(int c, const std::vector<Vec3>& x, std::vector<doubl
 
 CellQuality MeshValidity::worst(const std::vector<Vec3>& nodes) const {
   CellQuality q;
-  q.minRatio = 1e300;
+  q.min_ratio = 1e300;
   std::vector<double> m;
-  for (int c = 0; c < mesh_->numCells(); ++c) {
+  for (int c = 0; c < mesh_->num_cells(); ++c) {
     m.clear();
     measures(c, nodes, m);
     double ratio = 1e300;
     for (std::size_t k = 0; k < m.size(); ++k)
-      ratio = std::min(ratio, m[k] / referenceMeasure_[at(start_[at(c)]) + k]);
-    if (ratio < q.minRatio) {
-      q.minRatio = ratio;
+      ratio = std::min(ratio, m[k] / reference_measure_[at(start_[at(c)]) + k]);
+    if (ratio < q.min_ratio) {
+      q.min_ratio = ratio;
       q.cell = c;
     }
   }
   if (q.cell < 0) return q;
   const auto c = at(q.cell);
   std::array<Vec3, 8> x0, x1;
-  const auto type = mesh_->cellType[c];
-  const int n = ff::cfd::cellTopology(type).numNodes;
+  const auto type = mesh_->cell_type[c];
+  const int n = ff::cfd::cell_topology(type).num_nodes;
   for (int k = 0; k < n; ++k) {
-    const auto node = at(mesh_->cellNodes[at(mesh_->cellNodeStart[c] + k)]);
+    const auto node = at(mesh_->cell_nodes[at(mesh_->cell_node_start[c] + k)]);
     x0[at(k)] = reference_[node];
     x1[at(k)] = nodes[node];
-    q.maxDisplacement = std::max(q.maxDisplacement, (nodes[node] - reference_[node]).norm());
+    q.max_displacement = std::max(q.max_displacement, (nodes[node] - reference_[node]).norm());
   }
-  q.referenceVolume = ff::cfd::cellGeometry(type, {x0.data(), at(n)}).volume;
-  q.volume = ff::cfd::cellGeometry(type, {x1.data(), at(n)}).volume;
-  q.cellSize = std::cbrt(std::abs(q.referenceVolume));
+  q.reference_volume = ff::cfd::cell_geometry(type, {x0.data(), at(n)}).volume;
+  q.volume = ff::cfd::cell_geometry(type, {x1.data(), at(n)}).volume;
+  q.cell_size = std::cbrt(std::abs(q.reference_volume));
   return q;
 }
 
 void MeshValidity::require(const std::vector<Vec3>& nodes) const {
   const CellQuality q = worst(nodes);
-  if (q.cell < 0 || q.minRatio > minRatio_) return;
+  if (q.cell < 0 || q.min_ratio > min_ratio_) return;
   const auto c = at(q.cell);
   std::ostringstream msg;
-  msg << "mesh motion: cell " << q.cell << " (gmsh element " << mesh_->elementTag[c] << ", "
-      << ff::cfd::cellTypeName(mesh_->cellType[c]) << ") is inverted after the deformation: volume "
-      << q.volume << " m^3 (was " << q.referenceVolume << "), smallest corner Jacobian or "
-      << "sub-volume " << q.minRatio << " of its reference value; its nodes moved up to "
-      << q.maxDisplacement << " m = " << q.maxDisplacement / q.cellSize << " cell sizes";
-  throw MeshMotionError(msg.str(), q.cell, mesh_->elementTag[c]);
+  msg << "mesh motion: cell " << q.cell << " (gmsh element " << mesh_->element_tag[c] << ", "
+      << ff::cfd::cell_type_name(mesh_->cell_type[c])
+      << ") is inverted after the deformation: volume " << q.volume << " m^3 (was "
+      << q.reference_volume << "), smallest corner Jacobian or "
+      << "sub-volume " << q.min_ratio << " of its reference value; its nodes moved up to "
+      << q.max_displacement << " m = " << q.max_displacement / q.cell_size << " cell sizes";
+  throw MeshMotionError(msg.str(), q.cell, mesh_->element_tag[c]);
 }
 
 }  // namespace ff::motion

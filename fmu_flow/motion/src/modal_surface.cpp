@@ -1,4 +1,4 @@
-#include "ff/motion/modal_surface.hpp"
+#include <flexflight/motion/modal_surface.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -7,17 +7,17 @@
 
 namespace ff::motion {
 
-ModalSurface::ModalSurface(const ff::modal::ModalData& data, const std::vector<Vec3>& pointsBody)
-    : numModes_(static_cast<int>(data.modes.size())) {
+ModalSurface::ModalSurface(const ff::modal::ModalData& data, const std::vector<Vec3>& points_body)
+    : num_modes_(static_cast<int>(data.modes.size())) {
   if (data.stations.size() < 2) throw std::invalid_argument("modal data: fewer than two nodes");
-  const double sFirst = data.stations.front();
-  const double sLast = data.stations.back();
+  const double s_first = data.stations.front();
+  const double s_last = data.stations.back();
   const auto m = data.modes.size();
-  arm_.reserve(pointsBody.size());
-  translation_.reserve(pointsBody.size() * m);
-  rotation_.reserve(pointsBody.size() * m);
-  for (const Vec3& p : pointsBody) {
-    const double s = std::clamp(-p.x(), sFirst, sLast);
+  arm_.reserve(points_body.size());
+  translation_.reserve(points_body.size() * m);
+  rotation_.reserve(points_body.size() * m);
+  for (const Vec3& p : points_body) {
+    const double s = std::clamp(-p.x(), s_first, s_last);
     arm_.push_back(p - Vec3(-s, 0.0, 0.0));
     for (std::size_t k = 0; k < m; ++k) {
       const ff::modal::ShapeSample sample = ff::modal::sample_shape(data, k, s);
@@ -29,16 +29,16 @@ ModalSurface::ModalSurface(const ff::modal::ModalData& data, const std::vector<V
 
 void ModalSurface::evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                             SurfaceMotion& out) const {
-  if (q.size() < numModes_ || qdot.size() < numModes_)
-    throw std::invalid_argument("modal surface: " + std::to_string(numModes_) +
+  if (q.size() < num_modes_ || qdot.size() < num_modes_)
+    throw std::invalid_argument("modal surface: " + std::to_string(num_modes_) +
                                 " modal coordinates and rates needed, got " +
                                 std::to_string(q.size()) + " and " + std::to_string(qdot.size()));
   const std::size_t n = arm_.size();
-  const auto m = static_cast<std::size_t>(numModes_);
+  const auto m = static_cast<std::size_t>(num_modes_);
   out.displacement.assign(n, Vec3::Zero());
   out.rotation.assign(n, Vec3::Zero());
   out.velocity.assign(n, Vec3::Zero());
-  out.angularVelocity.assign(n, Vec3::Zero());
+  out.angular_velocity.assign(n, Vec3::Zero());
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 t = Vec3::Zero(), r = Vec3::Zero(), tdot = Vec3::Zero(), rdot = Vec3::Zero();
     for (std::size_t k = 0; k < m; ++k) {
@@ -51,7 +51,7 @@ void ModalSurface::evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& qdo
     out.displacement[i] = t + r.cross(arm_[i]);
     out.rotation[i] = r;
     out.velocity[i] = tdot + rdot.cross(arm_[i]);
-    out.angularVelocity[i] = rdot;
+    out.angular_velocity[i] = rdot;
   }
 }
 

@@ -2,7 +2,7 @@
 // (elevator) derivatives the Flow FMU's coefficient model does not have
 // (its delta enters the roll moment only), plus a thrust along body x:
 //   alpha = atan2(w, u), beta = asin(v / V), qbar = rho V^2 / 2, de = delta[1]
-//   F_B = (T - qS CX0, -qS CNa beta, -qS (CNa alpha + CNd de))
+//   F_B = (T - q_s CX0, -q_s CNa beta, -q_s (CNa alpha + CNd de))
 //   M_B = qSd (0, Cma alpha + Cmd de + Cmq q d / (2V), -Cma beta + Cmq r d / (2V))
 // It takes the RigidBody FMU's outputs by the shared names (v_B, omega_B)
 // and the fin deflections delta[4], like Flow.

@@ -19,7 +19,7 @@ using ModalForces = std::function<Eigen::VectorXd(const Eigen::VectorXd& q)>;
 
 struct LinearModalForces {
   Eigen::VectorXd Q0;  // Q(0)
-  Eigen::MatrixXd A;   // dQ/dq (the aerodynamic stiffness, with a minus sign)
+  Eigen::MatrixXd A;   // d_q/dq (the aerodynamic stiffness, with a minus sign)
 };
 
 // Q0 and A by central differences with step h in every coordinate (exact for

@@ -30,7 +30,7 @@ namespace ff::aero {
 struct Strip {
   enum class Kind { Body, Fin };
   Kind kind = Kind::Body;
-  double station = 0.0;  // from the nose [m] (body: the strip's centre of dS/dx)
+  double station = 0.0;  // from the nose [m] (body: the strip's centre of d_s/dx)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // body axes, from the centroid [m]
   double weight = 0.0;                                 // body: n_b; fin: panel area dA [m2]
   int fin_set = -1;  // fin strips: index of the set, fin index in it, spanwise fraction

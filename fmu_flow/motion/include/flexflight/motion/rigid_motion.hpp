@@ -15,11 +15,11 @@ using Mat3 = Eigen::Matrix3d;
 
 /// Where the mesh sits in the body: mesh axes -> body axes (x forward, y right, z down), the
 /// centroid and the nose in mesh coordinates. A CFD mesh with x aft and z up has
-/// bodyFromMesh = diag(-1, 1, -1).
+/// body_from_mesh = diag(-1, 1, -1).
 struct BodyPlacement {
-  Mat3 bodyFromMesh = Mat3::Identity();
-  Vec3 cgMesh = Vec3::Zero();
-  Vec3 noseMesh = Vec3::Zero();
+  Mat3 body_from_mesh = Mat3::Identity();
+  Vec3 cg_mesh = Vec3::Zero();
+  Vec3 nose_mesh = Vec3::Zero();
 };
 
 /// The rigid-body state as the RigidBody FMU outputs it (DESIGN.md frames): centroid position and
@@ -33,21 +33,21 @@ struct RigidPose {
 };
 
 /// Body-to-inertial matrix of a (normalised) scalar-first quaternion.
-[[nodiscard]] Mat3 bodyToInertial(const Eigen::Vector4d& quatWxyz);
+[[nodiscard]] Mat3 body_to_inertial(const Eigen::Vector4d& quat_wxyz);
 
 class RigidMotion {
  public:
   explicit RigidMotion(BodyPlacement placement) : placement_(std::move(placement)) {}
 
   /// Mesh coordinates -> inertial axes at a pose: r = r_cg + T_IB C_BM (x - cg).
-  /// `meshNodes` may be already elastically deformed (mesh axes); `elasticVelocity` (mesh axes,
+  /// `mesh_nodes` may be already elastically deformed (mesh axes); `elastic_velocity` (mesh axes,
   /// may be null) is added rotated. Outputs are resized.
-  void place(const RigidPose& pose, const std::vector<Vec3>& meshNodes,
-             const std::vector<Vec3>* elasticVelocity, std::vector<Vec3>& positions,
+  void place(const RigidPose& pose, const std::vector<Vec3>& mesh_nodes,
+             const std::vector<Vec3>* elastic_velocity, std::vector<Vec3>& positions,
              std::vector<Vec3>& velocities) const;
 
   /// Rotation taking mesh axes to inertial axes at a pose.
-  [[nodiscard]] Mat3 inertialFromMesh(const RigidPose& pose) const;
+  [[nodiscard]] Mat3 inertial_from_mesh(const RigidPose& pose) const;
   /// The centroid's inertial position at a pose (= pose.r_I).
   [[nodiscard]] const BodyPlacement& placement() const { return placement_; }
 

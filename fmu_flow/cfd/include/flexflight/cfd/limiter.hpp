@@ -1,26 +1,26 @@
 #pragma once
 // Venkatakrishnan slope limiter (V. Venkatakrishnan, AIAA Paper 93-0880).
-#include "ff/cfd/mesh.hpp"
-#include "ff/cfd/thread_pool.hpp"
+#include <flexflight/cfd/mesh.hpp>
+#include <flexflight/cfd/thread_pool.hpp>
 
 namespace ff::cfd {
 
 class VenkatakrishnanLimiter {
  public:
-  /// K: the limiter constant; scale: reference magnitudes of (rho, u, v, w, p); refLength: the
+  /// K: the limiter constant; scale: reference magnitudes of (rho, u, v, w, p); ref_length: the
   /// length that makes the cell size dimensionless in eps^2 = (K h / L)^3 scale^2.
-  VenkatakrishnanLimiter(const Mesh& mesh, double k, const Vec5& scale, double refLength);
+  VenkatakrishnanLimiter(const Mesh& mesh, double k, const Vec5& scale, double ref_length);
 
   /// phi in [0, 1] per cell and variable, for reconstruction W_f = W_c + phi .* (grad W_c) dx.
   void compute(const StateField& w, const StateField& wb, const std::vector<Grad5>& grad,
                StateField& phi, ThreadPool& pool) const;
   /// Recomputes eps^2 from the current cell volumes (after the mesh moved).
-  void updateGeometry();
+  void update_geometry();
 
  private:
   const Mesh& mesh_;
   StateField eps2_;  ///< per cell
-  double k_, refLength_;
+  double k_, ref_length_;
   Vec5 scale_;
 };
 

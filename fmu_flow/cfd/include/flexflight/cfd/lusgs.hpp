@@ -6,9 +6,9 @@
 // intermediate U_j + dU_j is far from physical).
 // The cells are split into contiguous blocks swept independently (one per thread at a time);
 // couplings between blocks are dropped, so the result does not depend on the thread count.
-#include "ff/cfd/gas.hpp"
-#include "ff/cfd/mesh.hpp"
-#include "ff/cfd/thread_pool.hpp"
+#include <flexflight/cfd/gas.hpp>
+#include <flexflight/cfd/mesh.hpp>
+#include <flexflight/cfd/thread_pool.hpp>
 
 namespace ff::cfd {
 
@@ -17,23 +17,23 @@ class LuSgs {
   LuSgs(const Mesh& mesh, const Gas& gas, int blocks, double omega = 1.0);
 
   /// diagonal: V/dtau (+ the physical-time term) per cell; the 0.5 omega sum(lambda S) part is
-  /// added here. faceLambda: spectral radius times area per face; rhs: -R per cell.
+  /// added here. face_lambda: spectral radius times area per face; rhs: -R per cell.
   void solve(const StateField& u, const StateField& rhs, const std::vector<double>& diagonal,
-             const std::vector<double>& faceLambda, const std::vector<double>& faceGridSpeed,
+             const std::vector<double>& face_lambda, const std::vector<double>& face_grid_speed,
              StateField& du, ThreadPool& pool) const;
 
-  [[nodiscard]] int blocks() const { return static_cast<int>(blockStart_.size()) - 1; }
+  [[nodiscard]] int blocks() const { return static_cast<int>(block_start_.size()) - 1; }
   [[nodiscard]] double omega() const { return omega_; }
 
  private:
-  void sweepBlock(int block, const StateField& u, const StateField& rhs,
-                  const std::vector<double>& diag, const std::vector<double>& faceLambda,
-                  const std::vector<double>& vgn, StateField& du) const;
+  void sweep_block(int block, const StateField& u, const StateField& rhs,
+                   const std::vector<double>& diag, const std::vector<double>& face_lambda,
+                   const std::vector<double>& vgn, StateField& du) const;
 
   const Mesh& mesh_;
   Gas gas_;
   double omega_;
-  std::vector<int> blockStart_;
+  std::vector<int> block_start_;
 };
 
 }  // namespace ff::cfd

@@ -1,13 +1,13 @@
 #pragma once
 // Pressure force and moment on the wall patches, and their coefficients.
-#include "ff/cfd/mesh.hpp"
+#include <flexflight/cfd/mesh.hpp>
 
 namespace ff::cfd {
 
 struct ReferenceValues {
   double area = 1.0;
   double length = 1.0;
-  Vec3 momentCenter = Vec3::Zero();
+  Vec3 moment_center = Vec3::Zero();
 };
 
 struct ForceCoefficients {
@@ -19,10 +19,10 @@ struct ForceCoefficients {
   double cl = 0.0;             ///< along (-sin a, 0, cos a)
 };
 
-/// Integrates over every slip-wall patch. boundaryPressure: per boundary face.
-[[nodiscard]] ForceCoefficients integrateForces(const Mesh& mesh,
-                                                const std::vector<double>& boundaryPressure,
-                                                double pInf, double qInf, double alpha, double beta,
-                                                const ReferenceValues& ref);
+/// Integrates over every slip-wall patch. boundary_pressure: per boundary face.
+[[nodiscard]] ForceCoefficients integrate_forces(const Mesh& mesh,
+                                                 const std::vector<double>& boundary_pressure,
+                                                 double p_inf, double q_inf, double alpha,
+                                                 double beta, const ReferenceValues& ref);
 
 }  // namespace ff::cfd

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "ff/motion/rigid_motion.hpp"
+#include <flexflight/motion/rigid_motion.hpp>
 #include "flexflight/modal/modal_data.hpp"
 
 namespace ff::motion {
@@ -17,24 +17,24 @@ struct SurfaceMotion {
   std::vector<Vec3> displacement;
   std::vector<Vec3> rotation;
   std::vector<Vec3> velocity;
-  std::vector<Vec3> angularVelocity;
+  std::vector<Vec3> angular_velocity;
 };
 
 class ModalSurface {
  public:
-  /// `pointsBody`: surface points in body axes relative to the nose (station s = -x); the beam
+  /// `points_body`: surface points in body axes relative to the nose (station s = -x); the beam
   /// axis is the body x axis. Samples every mode at every point once.
-  ModalSurface(const ff::modal::ModalData& data, const std::vector<Vec3>& pointsBody);
+  ModalSurface(const ff::modal::ModalData& data, const std::vector<Vec3>& points_body);
 
-  [[nodiscard]] int numModes() const { return numModes_; }
-  [[nodiscard]] int numPoints() const { return static_cast<int>(arm_.size()); }
+  [[nodiscard]] int num_modes() const { return num_modes_; }
+  [[nodiscard]] int num_points() const { return static_cast<int>(arm_.size()); }
 
   /// Modal coordinates q and rates qdot (size >= used modes; extra entries ignored, missing
   /// modes refused with std::invalid_argument).
   void evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, SurfaceMotion& out) const;
 
  private:
-  int numModes_ = 0;
+  int num_modes_ = 0;
   std::vector<Vec3> arm_;
   // Per point, per mode: translation and rotation of the section (point-major).
   std::vector<Vec3> translation_;

@@ -19,10 +19,10 @@ struct SourceCluster {
 
 class SourceTree {
  public:
-  /// Splits at the median of the longest extent until a cluster has <= leafSize points.
+  /// Splits at the median of the longest extent until a cluster has <= leaf_size points.
   /// Areas must be > 0. Cluster 0 is the root; children come after their parent.
   SourceTree(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& areas,
-             int leafSize = 8);
+             int leaf_size = 8);
 
   [[nodiscard]] const std::vector<SourceCluster>& clusters() const { return clusters_; }
   [[nodiscard]] const std::vector<int>& order() const { return order_; }
@@ -30,7 +30,7 @@ class SourceTree {
 
  private:
   int build(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& areas, int begin,
-            int end, int leafSize, int level);
+            int end, int leaf_size, int level);
 
   std::vector<SourceCluster> clusters_;
   std::vector<int> order_;

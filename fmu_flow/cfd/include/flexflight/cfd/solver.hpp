@@ -5,43 +5,43 @@
 #include <memory>
 #include <stdexcept>
 
-#include "ff/cfd/ale.hpp"
-#include "ff/cfd/lusgs.hpp"
-#include "ff/cfd/spatial_operator.hpp"
+#include <flexflight/cfd/ale.hpp>
+#include <flexflight/cfd/lusgs.hpp>
+#include <flexflight/cfd/spatial_operator.hpp>
 
 namespace ff::cfd {
 
 struct SolverOptions {
   double cfl = 50.0;
-  double cflStart = 5.0;
-  int cflRampIterations = 50;  ///< linear ramp from cflStart to cfl
-  int maxIterations = 5000;
-  double residualDrop = 8.0;  ///< steady: stop after this many orders (all equations)
+  double cfl_start = 5.0;
+  int cfl_ramp_iterations = 50;  ///< linear ramp from cfl_start to cfl
+  int max_iterations = 5000;
+  double residual_drop = 8.0;  ///< steady: stop after this many orders (all equations)
   /// Steady: stop with DivergedError when the residual rises this many orders above its first
   /// value (0: never).
-  double divergenceRise = 4.0;
-  double limiterFreezeDrop = 4.0;  ///< freeze the limiter after this many orders (0: never)
-  int blocks = 2;                  ///< LU-SGS sweep blocks
-  double omega = 1.0;              ///< LU-SGS relaxation
+  double divergence_rise = 4.0;
+  double limiter_freeze_drop = 4.0;  ///< freeze the limiter after this many orders (0: never)
+  int blocks = 2;                    ///< LU-SGS sweep blocks
+  double omega = 1.0;                ///< LU-SGS relaxation
   /// Largest fraction by which one update may lower a cell's density or pressure; larger
   /// decreases are scaled down (halving the update; no update when 30 halvings do not do), and
   /// the cell's next pseudo-time step shrinks by the same factor (regrowing 20 % an iteration).
   /// 0 switches this off.
-  double updateLimit = 0.5;
+  double update_limit = 0.5;
   /// Local first order: a cell whose update the update limit scaled reconstructs piecewise
   /// constant for this many iterations (renewed while it recurs; for good once the limiter is
   /// frozen). 0 switches this off.
-  int localFirstOrderHold = 50;
+  int local_first_order_hold = 50;
   /// Steady first-order start (order 2 only): first order until the residual fell
-  /// firstOrderDrop orders or for firstOrderIterations iterations, whichever comes first
+  /// first_order_drop orders or for first_order_iterations iterations, whichever comes first
   /// (0 and 0: no first-order start).
-  int firstOrderIterations = 0;
-  double firstOrderDrop = 0.0;
+  int first_order_iterations = 0;
+  double first_order_drop = 0.0;
   // Unsteady dual time stepping
-  int innerIterations = 40;
-  double innerDrop = 3.0;  ///< orders per physical step
+  int inner_iterations = 40;
+  double inner_drop = 3.0;  ///< orders per physical step
   /// Moving mesh: normal grid speeds from swept volumes (GCL) or, for tests only, node velocities.
-  GridFlux gridFlux = GridFlux::SweptVolume;
+  GridFlux grid_flux = GridFlux::SweptVolume;
 };
 
 /// A non-physical state (NaN, rho <= 0 or p <= 0) after an update; the solution kept in the solver
@@ -60,7 +60,7 @@ class NonPhysicalStateError : public std::runtime_error {
   int iteration_;
 };
 
-/// The steady residual rose past SolverOptions::divergenceRise: the run diverged.
+/// The steady residual rose past SolverOptions::divergence_rise: the run diverged.
 class DivergedError : public std::runtime_error {
  public:
   DivergedError(const std::string& what, int iteration)
@@ -73,21 +73,21 @@ class DivergedError : public std::runtime_error {
 
 struct IterationRecord {
   int iteration = 0;    ///< pseudo-time iteration (counted across physical steps)
-  int timeStep = 0;     ///< physical step (0 for steady)
+  int time_step = 0;    ///< physical step (0 for steady)
   Vec5 residual;        ///< RMS of R_i / V_i per equation
-  double relative = 1;  ///< relativeResidual(residual, first residual)
+  double relative = 1;  ///< relative_residual(residual, first residual)
   double cfl = 0;
-  int firstOrderCells = 0;  ///< cells reconstructed piecewise constant
+  int first_order_cells = 0;  ///< cells reconstructed piecewise constant
 };
 
 struct SteadyResult {
   int iterations = 0;
-  double ordersDropped = 0.0;
+  double orders_dropped = 0.0;
   bool converged = false;
 };
 
 /// Largest of the mass, momentum-vector and energy residuals relative to the first ones.
-[[nodiscard]] double relativeResidual(const Vec5& rms, const Vec5& first);
+[[nodiscard]] double relative_residual(const Vec5& rms, const Vec5& first);
 
 class Solver {
  public:
@@ -95,13 +95,13 @@ class Solver {
 
   Solver(const Mesh& mesh, const Gas& gas, const BoundaryConditions& bc,
          const SpatialOptions& spatial, const SolverOptions& options, ThreadPool& pool);
-  /// A solver whose mesh may move (setNodePositions); the same as the fixed-mesh solver until
+  /// A solver whose mesh may move (set_node_positions); the same as the fixed-mesh solver until
   /// node positions are given.
   Solver(Mesh& mesh, const Gas& gas, const BoundaryConditions& bc, const SpatialOptions& spatial,
          const SolverOptions& options, ThreadPool& pool);
 
   void initialise(const Vec5& primitive);
-  void initialise(const std::function<Vec5(const Vec3&)>& primitiveAt);
+  void initialise(const std::function<Vec5(const Vec3&)>& primitive_at);
   [[nodiscard]] StateField& state() { return u_; }
   [[nodiscard]] const StateField& state() const { return u_; }
   [[nodiscard]] SpatialOperator& spatial() { return spatial_; }
@@ -111,7 +111,7 @@ class Solver {
   [[nodiscard]] StateField primitive() const;
 
   /// Steady state by local time stepping; throws NonPhysicalStateError or DivergedError.
-  SteadyResult runSteady(const Monitor& monitor = {});
+  SteadyResult run_steady(const Monitor& monitor = {});
   /// One physical step dt of BDF2 dual time stepping (BDF1 on the first step); returns the
   /// inner iterations used.
   int advance(double dt, const Monitor& monitor = {});
@@ -123,7 +123,7 @@ class Solver {
   /// comes from the swept volumes). The next advance(dt) moves the mesh, recomputes its geometry
   /// and solves the ALE equations on it; a step without new positions keeps the mesh where it
   /// is. Throws std::logic_error for a solver on a const mesh, MeshError for an inverted cell.
-  void setNodePositions(std::vector<Vec3> nodes, std::vector<Vec3> velocities = {});
+  void set_node_positions(std::vector<Vec3> nodes, std::vector<Vec3> velocities = {});
   /// True once node positions were given.
   [[nodiscard]] bool moving() const { return ale_ != nullptr; }
 
@@ -131,13 +131,13 @@ class Solver {
   /// first-order holds, the moving-mesh levels and the mesh geometry) as bytes, and back, so
   /// that a restored solver continues bit for bit (solver_state.cpp). Restoring needs a solver
   /// built the same way on the same mesh; a size mismatch throws std::runtime_error.
-  void saveState(std::vector<char>& out) const;
-  void restoreState(const std::vector<char>& in);
+  void save_state(std::vector<char>& out) const;
+  void restore_state(const std::vector<char>& in);
 
  private:
   /// One pseudo-time iteration: residual (+ source), LU-SGS, checked update; returns RMS residual.
-  Vec5 iterate(double cfl, double physicalDt, double bdfA, int iteration);
-  void physicalSource(double dt, double a);
+  Vec5 iterate(double cfl, double physical_dt, double bdf_a, int iteration);
+  void physical_source(double dt, double a);
 
   const Mesh& mesh_;
   Mesh* movable_ = nullptr;  ///< the same mesh, when constructed non-const
@@ -149,11 +149,11 @@ class Solver {
   LuSgs lusgs_;
   StateField u_, r_, du_, un_, unm1_;
   std::vector<double> diag_, scale_;
-  std::vector<double> cflFactor_;  ///< local CFL reduction where updates were scaled
+  std::vector<double> cfl_factor_;  ///< local CFL reduction where updates were scaled
   int iteration_ = 0;
   int step_ = 0;
   double time_ = 0.0;
-  double dtPrevious_ = 0.0;
+  double dt_previous_ = 0.0;
 };
 
 }  // namespace ff::cfd

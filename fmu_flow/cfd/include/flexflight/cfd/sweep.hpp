@@ -14,13 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "ff/cfd/case_runner.hpp"
+#include <flexflight/cfd/case_runner.hpp>
 
 namespace ff::cfd {
 
 struct SweepPoint {
   double mach = 0.0;
-  double alphaDeg = 0.0;
+  double alpha_deg = 0.0;
   CaseResult result;
 };
 
@@ -32,14 +32,14 @@ struct ModelRow {
 /// Fits the model columns of one Mach number from its points (alpha in degrees in the points).
 /// Throws std::runtime_error unless the points hold at least two angles of attack; CX2 is 0 when
 /// they hold only one value of sin^2(alpha) (CX0 is then the mean).
-[[nodiscard]] ModelRow fitModelRow(double mach, const std::vector<SweepPoint>& points);
+[[nodiscard]] ModelRow fit_model_row(double mach, const std::vector<SweepPoint>& points);
 
 /// Runs every (sweep_mach x sweep_alpha) point on one mesh, each from free stream.
-std::vector<SweepPoint> runSweep(const CaseSetup& setup, std::ostream& log);
+std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log);
 
 /// Writes <output>_sweep.csv and, when every Mach number has two angles or more,
 /// <output>_coefficients.csv (returns false when it did not), with `comments` as '#' lines.
-bool writeSweepTables(const std::string& output, const std::vector<SweepPoint>& points,
-                      const std::vector<std::string>& comments = {});
+bool write_sweep_tables(const std::string& output, const std::vector<SweepPoint>& points,
+                        const std::vector<std::string>& comments = {});
 
 }  // namespace ff::cfd

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ff/cfd/types.hpp"
+#include <flexflight/cfd/types.hpp>
 
 namespace ff::cfd {
 
@@ -28,25 +28,25 @@ enum GmshType : int { kTri3 = 2, kQuad4 = 3, kTet4 = 4, kHex8 = 5, kPrism6 = 6, 
 struct RawElement {
   std::int64_t tag = 0;
   int type = 0;
-  int entityTag = 0;
-  int numNodes = 0;
+  int entity_tag = 0;
+  int num_nodes = 0;
   std::array<int, 8> nodes{};  ///< indices into RawMesh::nodes
 };
 
 /// The file's content, as far as the solver needs it.
 struct RawMesh {
   std::vector<Vec3> nodes;
-  std::vector<RawElement> volumes;                      ///< tet, pyramid, prism, hex
-  std::vector<RawElement> surfaces;                     ///< tri, quad (boundary faces)
-  std::map<int, std::string> surfaceNames;              ///< physical tag (dim 2) -> name
-  std::map<int, std::vector<int>> surfaceEntityGroups;  ///< surface entity -> physical tags
+  std::vector<RawElement> volumes;                        ///< tet, pyramid, prism, hex
+  std::vector<RawElement> surfaces;                       ///< tri, quad (boundary faces)
+  std::map<int, std::string> surface_names;               ///< physical tag (dim 2) -> name
+  std::map<int, std::vector<int>> surface_entity_groups;  ///< surface entity -> physical tags
 };
 
 /// Reads a MSH 4.1 file; throws MeshError for unknown element types and std::runtime_error for
 /// malformed files.
-[[nodiscard]] RawMesh readMsh(const std::string& path);
+[[nodiscard]] RawMesh read_msh(const std::string& path);
 
 /// Number of nodes of an accepted gmsh element type, 0 if unknown.
-[[nodiscard]] int gmshNodeCount(int type);
+[[nodiscard]] int gmsh_node_count(int type);
 
 }  // namespace ff::cfd

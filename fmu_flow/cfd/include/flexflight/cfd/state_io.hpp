@@ -25,7 +25,7 @@ class StateWriter {
     append(&v, sizeof(T));
   }
   template <class T>
-  void putVector(const std::vector<T>& v) {
+  void put_vector(const std::vector<T>& v) {
     put(static_cast<std::size_t>(v.size()));
     if (!v.empty()) append(v.data(), v.size() * sizeof(T));
   }
@@ -51,7 +51,7 @@ class StateReader {
     return v;
   }
   template <class T>
-  void getVector(std::vector<T>& v) {
+  void get_vector(std::vector<T>& v) {
     const auto n = get<std::size_t>();
     if (n > (bytes_.size() - pos_) / (sizeof(T) > 0 ? sizeof(T) : 1))
       throw std::runtime_error("CFD state: vector of " + std::to_string(n) +
@@ -59,7 +59,7 @@ class StateReader {
     v.resize(n);
     if (n > 0) take(v.data(), n * sizeof(T));
   }
-  [[nodiscard]] bool atEnd() const { return pos_ == bytes_.size(); }
+  [[nodiscard]] bool at_end() const { return pos_ == bytes_.size(); }
 
  private:
   void take(void* p, std::size_t n) {

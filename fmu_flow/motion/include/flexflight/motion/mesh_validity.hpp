@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "ff/cfd/mesh.hpp"
-#include "ff/motion/rigid_motion.hpp"
+#include <flexflight/cfd/mesh.hpp>
+#include <flexflight/motion/rigid_motion.hpp>
 
 namespace ff::motion {
 
@@ -29,22 +29,22 @@ class MeshMotionError : public std::runtime_error {
 struct CellQuality {
   int cell = -1;        ///< worst cell (smallest ratio)
   double volume = 0.0;  ///< its deformed volume
-  double referenceVolume = 0.0;
-  double minRatio = 1.0;       ///< smallest (deformed / reference) corner Jacobian or sub-volume
-  double maxDisplacement = 0;  ///< largest node displacement of that cell
-  double cellSize = 0.0;       ///< cube root of its reference volume
+  double reference_volume = 0.0;
+  double min_ratio = 1.0;       ///< smallest (deformed / reference) corner Jacobian or sub-volume
+  double max_displacement = 0;  ///< largest node displacement of that cell
+  double cell_size = 0.0;       ///< cube root of its reference volume
 };
 
 class MeshValidity {
  public:
   /// Stores the reference corner Jacobians and sub-volumes of every cell.
-  MeshValidity(const ff::cfd::Mesh& mesh, const std::vector<Vec3>& referenceNodes);
+  MeshValidity(const ff::cfd::Mesh& mesh, const std::vector<Vec3>& reference_nodes);
 
-  /// The worst cell of the deformed nodes (minRatio <= 0: inverted).
+  /// The worst cell of the deformed nodes (min_ratio <= 0: inverted).
   [[nodiscard]] CellQuality worst(const std::vector<Vec3>& nodes) const;
-  /// Throws MeshMotionError if a cell is inverted or degenerate (minRatio <= minRatio_).
+  /// Throws MeshMotionError if a cell is inverted or degenerate (min_ratio <= min_ratio_).
   void require(const std::vector<Vec3>& nodes) const;
-  void setMinRatio(double r) { minRatio_ = r; }
+  void set_min_ratio(double r) { min_ratio_ = r; }
 
  private:
   /// Corner Jacobians then sub-volumes of cell c at the nodes x (appended to out).
@@ -52,9 +52,9 @@ class MeshValidity {
 
   const ff::cfd::Mesh* mesh_;
   std::vector<Vec3> reference_;
-  std::vector<int> start_;  ///< CSR into referenceMeasure_
-  std::vector<double> referenceMeasure_;
-  double minRatio_ = 0.0;
+  std::vector<int> start_;  ///< CSR into reference_measure_
+  std::vector<double> reference_measure_;
+  double min_ratio_ = 0.0;
 };
 
 }  // namespace ff::motion

@@ -5,9 +5,9 @@
 #include <map>
 #include <string>
 
-#include "ff/cfd/config.hpp"
-#include "ff/cfd/forces.hpp"
-#include "ff/cfd/solver.hpp"
+#include <flexflight/cfd/config.hpp>
+#include <flexflight/cfd/forces.hpp>
+#include <flexflight/cfd/solver.hpp>
 
 namespace ff::cfd {
 
@@ -15,8 +15,8 @@ struct CaseSetup {
   std::filesystem::path mesh;
   Gas gas;
   double mach = 0.8;
-  double alphaDeg = 0.0;
-  double betaDeg = 0.0;
+  double alpha_deg = 0.0;
+  double beta_deg = 0.0;
   double pressure = 101325.0;
   double temperature = 288.15;
   SpatialOptions spatial;
@@ -24,32 +24,32 @@ struct CaseSetup {
   ReferenceValues reference;
   int threads = 2;
   bool reorder = true;
-  std::map<std::string, BcType> bcOverrides;
+  std::map<std::string, BcType> bc_overrides;
   std::string output = "cfd";
-  bool writeVtk = true;
-  double timeStep = 0.0;  ///< > 0: unsteady, dual time stepping
-  int timeSteps = 0;
-  std::vector<double> sweepMach;
-  std::vector<double> sweepAlphaDeg;
+  bool write_vtk = true;
+  double time_step = 0.0;  ///< > 0: unsteady, dual time stepping
+  int time_steps = 0;
+  std::vector<double> sweep_mach;
+  std::vector<double> sweep_alpha_deg;
 };
 
 /// Reads the keys documented in fmu_flow/cfd/README.md; refuses unknown keys.
-[[nodiscard]] CaseSetup readCaseSetup(const Config& config);
+[[nodiscard]] CaseSetup read_case_setup(const Config& config);
 
 struct CaseResult {
   SteadyResult steady;
   ForceCoefficients forces;
-  double wallSeconds = 0.0;
-  double microsecondsPerCellIteration = 0.0;
+  double wall_seconds = 0.0;
+  double microseconds_per_cell_iteration = 0.0;
   int cells = 0;
 };
 
 /// Runs the case on a mesh already read. On a non-physical state it writes
 /// <output>_lastgood.vtu and rethrows NonPhysicalStateError.
-CaseResult runCase(const CaseSetup& setup, const Mesh& mesh, ThreadPool& pool, std::ostream& log);
+CaseResult run_case(const CaseSetup& setup, const Mesh& mesh, ThreadPool& pool, std::ostream& log);
 /// Reads the mesh, then runs.
-CaseResult runCase(const CaseSetup& setup, std::ostream& log);
+CaseResult run_case(const CaseSetup& setup, std::ostream& log);
 
-[[nodiscard]] MeshOptions meshOptions(const CaseSetup& setup);
+[[nodiscard]] MeshOptions mesh_options(const CaseSetup& setup);
 
 }  // namespace ff::cfd

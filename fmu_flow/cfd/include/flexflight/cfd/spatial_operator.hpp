@@ -3,10 +3,10 @@
 // boundary ghost states; R_i = sum over faces of F.S out of cell i.
 #include <memory>
 
-#include "ff/cfd/boundary.hpp"
-#include "ff/cfd/flux_ausm_plus.hpp"
-#include "ff/cfd/gradient.hpp"
-#include "ff/cfd/limiter.hpp"
+#include <flexflight/cfd/boundary.hpp>
+#include <flexflight/cfd/flux_ausm_plus.hpp>
+#include <flexflight/cfd/gradient.hpp>
+#include <flexflight/cfd/limiter.hpp>
 
 namespace ff::cfd {
 
@@ -17,8 +17,8 @@ struct SpatialOptions {
   int order = 2;  ///< 1: piecewise constant; 2: MUSCL
   GradientMethod gradient = GradientMethod::LeastSquares;
   bool limiter = true;  ///< Venkatakrishnan
-  double venkatK = 5.0;
-  double refLength = 1.0;
+  double venkat_k = 5.0;
+  double ref_length = 1.0;
   /// Positivity of the reconstruction: the increment to a face is scaled down so that the face
   /// density and pressure stay >= positivity times the cell's own (0 < positivity < 1).
   double positivity = 0.5;
@@ -35,41 +35,41 @@ class SpatialOperator {
 
   /// Keeps the limiter values of the last evaluation (helps steady convergence); cells held at
   /// first order stay so for good.
-  void freezeLimiter(bool freeze);
-  [[nodiscard]] bool limiterFrozen() const { return frozen_; }
+  void freeze_limiter(bool freeze);
+  [[nodiscard]] bool limiter_frozen() const { return frozen_; }
 
   /// Piecewise-constant faces everywhere (a first-order start); no effect at order 1.
-  void setFirstOrder(bool firstOrder) { firstOrder_ = firstOrder; }
-  [[nodiscard]] bool secondOrder() const { return options_.order >= 2 && !firstOrder_; }
+  void set_first_order(bool first_order) { first_order_ = first_order; }
+  [[nodiscard]] bool second_order() const { return options_.order >= 2 && !first_order_; }
   /// Local first order: cell c reconstructs piecewise constant while the evaluation counter is
   /// below `until` (see evaluations()).
-  void holdFirstOrder(int cell, int until);
+  void hold_first_order(int cell, int until);
   /// Cells held at first order in the last evaluation.
-  [[nodiscard]] int firstOrderCells() const;
+  [[nodiscard]] int first_order_cells() const;
   /// Number of evaluate() calls so far.
   [[nodiscard]] int evaluations() const { return evaluations_; }
 
   [[nodiscard]] const StateField& primitive() const { return w_; }
   [[nodiscard]] const std::vector<Grad5>& gradients() const { return grad_; }
   /// Largest (|v.n - vgn| + c) of the two sides of each face, times its area.
-  [[nodiscard]] const std::vector<double>& faceSpectralRadius() const { return lambda_; }
-  /// Sum of faceSpectralRadius over the faces of each cell.
-  [[nodiscard]] const std::vector<double>& cellSpectralRadius() const { return lambdaSum_; }
-  /// Pressure of the numerical flux on every boundary face (index f - numInteriorFaces).
-  [[nodiscard]] const std::vector<double>& boundaryPressure() const { return pb_; }
+  [[nodiscard]] const std::vector<double>& face_spectral_radius() const { return lambda_; }
+  /// Sum of face_spectral_radius over the faces of each cell.
+  [[nodiscard]] const std::vector<double>& cell_spectral_radius() const { return lambda_sum_; }
+  /// Pressure of the numerical flux on every boundary face (index f - num_interior_faces).
+  [[nodiscard]] const std::vector<double>& boundary_pressure() const { return pb_; }
   /// Normal grid speed per face; zero for a fixed mesh.
-  [[nodiscard]] std::vector<double>& faceGridSpeed() { return vgn_; }
-  [[nodiscard]] const std::vector<double>& faceGridSpeed() const { return vgn_; }
-  /// Grid velocity vector per face (normal part = faceGridSpeed); empty on a fixed mesh. When set,
-  /// AUSM+ takes its interface speed of sound from the enthalpy relative to the face.
-  [[nodiscard]] std::vector<Vec3>& faceGridVelocity() { return vg_; }
-  [[nodiscard]] const std::vector<Vec3>& faceGridVelocity() const { return vg_; }
+  [[nodiscard]] std::vector<double>& face_grid_speed() { return vgn_; }
+  [[nodiscard]] const std::vector<double>& face_grid_speed() const { return vgn_; }
+  /// Grid velocity vector per face (normal part = face_grid_speed); empty on a fixed mesh. When
+  /// set, AUSM+ takes its interface speed of sound from the enthalpy relative to the face.
+  [[nodiscard]] std::vector<Vec3>& face_grid_velocity() { return vg_; }
+  [[nodiscard]] const std::vector<Vec3>& face_grid_velocity() const { return vg_; }
   /// After the mesh moved: recomputes the geometric data of the gradient and the limiter.
-  void updateGeometry();
+  void update_geometry();
   /// Evolving state (limiter values and freeze, first-order holds, counters, face data) for
-  /// Solver::saveState (solver_state.cpp).
-  void saveState(StateWriter& out) const;
-  void restoreState(StateReader& in);
+  /// Solver::save_state (solver_state.cpp).
+  void save_state(StateWriter& out) const;
+  void restore_state(StateReader& in);
   [[nodiscard]] const Mesh& mesh() const { return mesh_; }
   [[nodiscard]] const Gas& gas() const { return gas_; }
   [[nodiscard]] const SpatialOptions& options() const { return options_; }
@@ -86,12 +86,12 @@ class SpatialOperator {
   std::unique_ptr<Gradient> gradient_;
   std::unique_ptr<VenkatakrishnanLimiter> limiter_;
   bool frozen_ = false;
-  bool firstOrder_ = false;
+  bool first_order_ = false;
   int evaluations_ = 0;
-  std::vector<int> holdUntil_;  ///< per cell; empty until a cell is held
-  StateField w_, wb_, phi_, faceFlux_;
+  std::vector<int> hold_until_;  ///< per cell; empty until a cell is held
+  StateField w_, wb_, phi_, face_flux_;
   std::vector<Grad5> grad_;
-  std::vector<double> lambda_, lambdaSum_, pb_, vgn_;
+  std::vector<double> lambda_, lambda_sum_, pb_, vgn_;
   std::vector<Vec3> vg_;
 };
 

@@ -3,8 +3,8 @@
 // supersonic inflow and outflow.
 #include <functional>
 
-#include "ff/cfd/gas.hpp"
-#include "ff/cfd/mesh.hpp"
+#include <flexflight/cfd/gas.hpp>
+#include <flexflight/cfd/mesh.hpp>
 
 namespace ff::cfd {
 
@@ -13,19 +13,19 @@ class BoundaryConditions {
   /// freestream: primitive state used by far field and inflow faces.
   BoundaryConditions(const Mesh& mesh, const Gas& gas, const Vec5& freestream);
 
-  /// Ghost primitive state of boundary face b (= face - numInteriorFaces) from the interior
+  /// Ghost primitive state of boundary face b (= face - num_interior_faces) from the interior
   /// primitive state at the face; vgn is the face's normal grid speed.
   [[nodiscard]] Vec5 ghost(int b, const Vec5& inside, double vgn = 0.0) const;
 
   /// The state the condition imposes on the face itself (used by the gradients): the interior
   /// state without its normal relative velocity on walls and symmetry planes, the external
   /// state on inflow, the characteristic state on far field, the interior state on outflow.
-  [[nodiscard]] Vec5 faceState(int b, const Vec5& inside, double vgn = 0.0) const;
+  [[nodiscard]] Vec5 face_state(int b, const Vec5& inside, double vgn = 0.0) const;
 
   /// Prescribes a position-dependent external state on one patch (inflow or far field).
-  void setPatchState(int patch, const std::function<Vec5(const Vec3&)>& state);
+  void set_patch_state(int patch, const std::function<Vec5(const Vec3&)>& state);
   /// Resets every external state to the given free stream.
-  void setFreestream(const Vec5& freestream);
+  void set_freestream(const Vec5& freestream);
   [[nodiscard]] const Vec5& freestream() const { return freestream_; }
 
  private:

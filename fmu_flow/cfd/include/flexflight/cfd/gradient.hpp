@@ -3,22 +3,22 @@
 #include <memory>
 #include <string>
 
-#include "ff/cfd/mesh.hpp"
-#include "ff/cfd/thread_pool.hpp"
+#include <flexflight/cfd/mesh.hpp>
+#include <flexflight/cfd/thread_pool.hpp>
 
 namespace ff::cfd {
 
 enum class GradientMethod { LeastSquares, GreenGauss };
-[[nodiscard]] GradientMethod gradientMethodFromName(const std::string& name);
+[[nodiscard]] GradientMethod gradient_method_from_name(const std::string& name);
 
 class Gradient {
  public:
   virtual ~Gradient() = default;
-  /// W: cell values; wb: values on the boundary faces (index f - numInteriorFaces).
+  /// W: cell values; wb: values on the boundary faces (index f - num_interior_faces).
   virtual void compute(const StateField& w, const StateField& wb, std::vector<Grad5>& grad,
                        ThreadPool& pool) const = 0;
   /// Recomputes what depends on the mesh geometry (after the mesh moved).
-  virtual void updateGeometry() {}
+  virtual void update_geometry() {}
 };
 
 /// Inverse-distance-squared weighted least squares over face neighbours and boundary faces.
@@ -27,7 +27,7 @@ class LeastSquaresGradient final : public Gradient {
   explicit LeastSquaresGradient(const Mesh& mesh);
   void compute(const StateField& w, const StateField& wb, std::vector<Grad5>& grad,
                ThreadPool& pool) const override;
-  void updateGeometry() override;
+  void update_geometry() override;
 
  private:
   const Mesh& mesh_;
@@ -45,6 +45,6 @@ class GreenGaussGradient final : public Gradient {
   const Mesh& mesh_;
 };
 
-[[nodiscard]] std::unique_ptr<Gradient> makeGradient(GradientMethod method, const Mesh& mesh);
+[[nodiscard]] std::unique_ptr<Gradient> make_gradient(GradientMethod method, const Mesh& mesh);
 
 }  // namespace ff::cfd
