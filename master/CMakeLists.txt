@@ -61,3 +61,6 @@ ff_target_warnings(flexflight)
 add_executable(flexflight-run-fmu app/run_fmu.cpp)
 target_link_libraries(flexflight-run-fmu PRIVATE ff_fmu_import CLI11::CLI11)
 ff_target_warnings(flexflight-run-fmu)
+
+# The Python module (master/python/README.md).
+add_subdirectory(python)

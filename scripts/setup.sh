@@ -9,6 +9,7 @@
 #   scripts/setup.sh long       the long validation runs (CTest label "long")
 #   scripts/setup.sh bench      the benchmarks (bench/*/bench_*), minutes
 #   scripts/setup.sh cfd-bench  the CFD benchmark against OpenFOAM's rhoCentralFoam, up to an hour
+#   scripts/setup.sh validate   every validation case through the Python module: out/validation/index.html
 #
 # Environment: FF_BUILD_DIR (default: build/ in the project), FF_JOBS (default: nproc).
 set -euo pipefail
@@ -22,6 +23,7 @@ packages=(
   build-essential cmake pkg-config zip unzip
   libeigen3-dev libsundials-dev coinor-libipopt-dev libpugixml-dev libzip-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils gmsh python3-matplotlib
+  python3-dev pybind11-dev python3-pybind11 python3-numpy
 )
 
 # Only the CFD benchmark needs these (it runs OpenFOAM's rhoCentralFoam).
@@ -82,8 +84,14 @@ case "$job" in
   cfd-bench)
     cmake --build "$build" --target cfd_benchmark
     ;;
+  validate)
+    # The validation report (scripts/validation/): every case, its reference,
+    # value, error, tolerance and verdict, plots inline; exits 1 when a case fails.
+    PYTHONPATH="$build/master/python${PYTHONPATH:+:$PYTHONPATH}" /usr/bin/python3 \
+      "$root/scripts/validation/validate.py" --build "$build" --out "$root/out/validation"
+    ;;
   *)
-    echo "usage: $0 run|test|build|long|bench|cfd-bench" >&2
+    echo "usage: $0 run|test|build|long|bench|cfd-bench|validate" >&2
     exit 2
     ;;
 esac

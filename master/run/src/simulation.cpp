@@ -33,7 +33,7 @@ long step_count(double start, double stop, double h) {
   return static_cast<long>(std::ceil(n - 1e-9));
 }
 
-RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRecorder* recorder,
+RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, Recorder* recorder,
                          const RunOptions& options) {
   const double t0 = options.start_time, t1 = options.stop_time, h = options.step;
   const long n = step_count(t0, t1, h);
@@ -107,6 +107,7 @@ RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRec
         last_flush = now;
         if (recorder != nullptr) recorder->flush();
         progress.update(t, now);
+        if (options.on_progress) options.on_progress(t);
       }
     }
   }

@@ -165,11 +165,17 @@ CoupledSystem build_system(const ssp::SystemStructure& s, const BuildOptions& op
     const std::string head = sc.where.str() + ": Component '" + sc.name + "': ";
     auto& slot = fmus[sc.source];
     if (!slot.first) {
+      std::shared_ptr<const ImportedFmu>* cached =
+          options.imported != nullptr ? &(*options.imported)[sc.source] : nullptr;
       try {
-        slot = {std::make_shared<const ImportedFmu>(sc.source), sc.name};
+        slot = {
+            cached != nullptr && *cached ? *cached : std::make_shared<const ImportedFmu>(sc.source),
+            sc.name};
       } catch (const ImportError& e) {
+        if (cached != nullptr) options.imported->erase(sc.source);
         throw ImportError(head + e.what());
       }
+      if (cached != nullptr) *cached = slot.first;
     } else if (slot.first->capabilities().can_be_instantiated_only_once_per_process) {
       throw ImportError(head + "FMU " + sc.source.string() +
                         " declares canBeInstantiatedOnlyOncePerProcess and component '" +

@@ -4,6 +4,7 @@
 // on every stop, so a failure keeps all rows so far).
 #pragma once
 
+#include <flexflight/master/recorder.hpp>
 #include <flexflight/master/system.hpp>
 
 #include <cstdio>
@@ -16,7 +17,7 @@ namespace ff::master {
 // Glob match with * and ? (the whole name).
 bool glob_match(const std::string& pattern, const std::string& name);
 
-class CsvRecorder {
+class CsvRecorder : public Recorder {
  public:
   // Selects the variables whose "instance.variable" matches any pattern
   // (default: every output of every component) and registers the Real ones
@@ -24,13 +25,13 @@ class CsvRecorder {
   // pattern matches nothing; std::runtime_error when the file cannot be written.
   CsvRecorder(const std::filesystem::path& file, CoupledSystem& system,
               const std::vector<std::string>& patterns = {});
-  ~CsvRecorder();
+  ~CsvRecorder() override;
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
 
   // Appends the row for time t from the components' current values.
-  void record(double t);
-  void flush();
+  void record(double t) override;
+  void flush() override;
   const std::vector<std::string>& columns() const { return names_; }
   long rows() const { return rows_; }
   const std::filesystem::path& file() const { return file_; }

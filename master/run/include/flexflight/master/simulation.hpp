@@ -8,6 +8,7 @@
 #include <flexflight/master/initialization.hpp>
 
 #include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct RunOptions {
   int max_init_iterations = 100;
   const std::atomic<bool>* interrupt = nullptr;  // checked every step (Ctrl-C)
   bool progress = false;                         // draw a progress bar on stderr
+  // Called with the time reached about every 0.2 s of wall time (scripted runs).
+  std::function<void(double t)> on_progress;
 };
 
 enum class RunOutcome { Completed, Failed, Interrupted };
@@ -39,7 +42,7 @@ struct RunResult {
 
 // Throws std::invalid_argument for bad times/steps (before anything runs);
 // every failure after that is returned in the result, rows kept.
-RunResult run_simulation(CoupledSystem& system, CouplingAlgorithm& coupling, CsvRecorder* recorder,
+RunResult run_simulation(CoupledSystem& system, CouplingAlgorithm& coupling, Recorder* recorder,
                          const RunOptions& options);
 
 // Steps, wall time, time per step, per-FMU share of the wall time in

@@ -7,6 +7,8 @@
 #include <flexflight/master/ssp.hpp>
 
 #include <cstddef>
+#include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <variant>
@@ -83,6 +85,9 @@ struct BuildOptions {
   std::vector<std::string> settings;
   // Warnings while building (unmatched parameters, ...), appended.
   std::vector<std::string>* notes = nullptr;
+  // Imported FMUs by source path: when given, reused and filled, so that
+  // repeated builds of one system (scripted runs) unpack each FMU once.
+  std::map<std::filesystem::path, std::shared_ptr<const ImportedFmu>>* imported = nullptr;
 };
 
 class CoupledSystem {
