@@ -51,16 +51,21 @@ def beam_description(path):
     return E * I, RHO * A
 
 
+def rod_modes(build, tmp):
+    """The rod's modal file by flexflight-beam-modes (40 elements, 8 modes)."""
+    beam, modal = os.path.join(tmp, "rod.beam"), os.path.join(tmp, "rod.modal")
+    EI, m = beam_description(beam)
+    subprocess.run([os.path.join(build, "fmu_modal", "flexflight-beam-modes"), beam, "-o", modal,
+                    "--modes", "8", "--elements", "40", "-q"], check=True, capture_output=True)
+    return EI, m, modal
+
+
 def free_free(build, tmp):
     c = Case("Beam: free-free Euler–Bernoulli frequencies",
              f"flexflight-beam-modes on a uniform solid steel rod (r = {RADIUS * 1e3:.0f} mm, L = {LENGTH} m, "
              "E = 200 GPa, ρ = 7850 kg/m³, no rotary inertia), 40 elements. Reference: "
              "ω_n = (β_n L)² √(EI/(m L⁴)), β_n L the roots of cos βL cosh βL = 1 found here by bisection.")
-    beam, modal = os.path.join(tmp, "rod.beam"), os.path.join(tmp, "rod.modal")
-    EI, m = beam_description(beam)
-    exe = os.path.join(build, "fmu_modal", "flexflight-beam-modes")
-    subprocess.run([exe, beam, "-o", modal, "--modes", "8", "--elements", "40", "-q"], check=True,
-                   capture_output=True)
+    EI, m, modal = rod_modes(build, tmp)
     bend = [x["frequency"] for x in read_modes(modal) if x["kind"] == "bending_z"]
     ns, fe, an = [], [], []
     for n in (1, 2, 3):
@@ -74,7 +79,7 @@ def free_free(build, tmp):
     ax.plot(ns, fe, "r+", ms=9, label="flexflight-beam-modes")
     ax.set_xlabel("mode"); ax.set_ylabel("frequency [Hz]"); ax.legend(fontsize=7)
     c.figure(fig, "Free-free bending frequencies of the uniform rod.")
-    return c, modal
+    return c
 
 
 def modal_fmu(build, modal):
@@ -108,8 +113,11 @@ def modal_fmu(build, modal):
 
 
 def cases(build):
-    def both(build):
+    def beam(build):
         with tempfile.TemporaryDirectory() as tmp:
-            c1, modal = free_free(build, tmp)
-            return [c1, modal_fmu(build, modal)]
-    return [both]
+            return free_free(build, tmp)
+
+    def modal(build):
+        with tempfile.TemporaryDirectory() as tmp:
+            return modal_fmu(build, rod_modes(build, tmp)[2])
+    return [beam, modal]

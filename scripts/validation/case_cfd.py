@@ -223,8 +223,10 @@ def cases(build):
     import tempfile
     source = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-    def all_cfd(build):
-        with tempfile.TemporaryDirectory() as tmp:
-            return [wedge(build, source, tmp), cone(build, source, tmp, 10.0), cone(build, source, tmp, 15.0),
-                    grid_convergence(build, source, tmp)]
-    return [all_cfd]
+    def in_temp(f, *args):
+        def run(build):
+            with tempfile.TemporaryDirectory() as tmp:
+                return f(build, source, tmp, *args)
+        run.__name__ = f.__name__
+        return run
+    return [in_temp(wedge), in_temp(cone, 10.0), in_temp(cone, 15.0), in_temp(grid_convergence)]
