@@ -10,7 +10,8 @@ mean, covariance, 1-sigma and 95 % ellipses, CEP, a plot and a CSV of every
 flight's inputs and outputs.
 
     PYTHONPATH=build/master/python /usr/bin/python3 examples/arl_finner/dispersion.py
-    ... --linear Cma     one input only, against the finite-difference linearised prediction
+    ... --linear Cma     one input only (its sigma from the [linear] section), against the
+                         prediction linearised by central finite differences
 """
 import argparse
 import csv
@@ -137,7 +138,8 @@ def main():
     ap.add_argument("--workers", type=int)
     ap.add_argument("--seed", type=int)
     ap.add_argument("--linear", metavar="COEFF",
-                    help="perturb only COEFF (with its stated sigma) and compare with the linearised prediction")
+                    help="perturb only COEFF (sigma from the input's [linear] section) and compare with the "
+                         "linearised prediction")
     a = ap.parse_args()
     with open(a.input, "rb") as f:
         cfg = tomllib.load(f)
@@ -146,13 +148,13 @@ def main():
     seed = a.seed if a.seed is not None else cfg.get("seed", 0)
     stop = float(cfg.get("stop", 0.1))
     perturb = list(cfg["perturb"].items())
+    if a.linear:  # one input, with the sigma of the [linear] section: small enough for a linear response
+        perturb = [p for p in cfg.get("linear", {}).items() if p[0] == a.linear]
+        if not perturb:
+            sys.exit(f"{a.input}: --linear {a.linear}: no such entry in the [linear] section")
     for name, spec in perturb:
         if ("rel_sigma" in spec) == ("sigma" in spec):
-            sys.exit(f"{a.input}: [perturb] {name} needs exactly one of rel_sigma, sigma")
-    if a.linear:
-        perturb = [p for p in perturb if p[0] == a.linear]
-        if not perturb:
-            sys.exit(f"{a.input}: --linear {a.linear}: not among the perturbed coefficients")
+            sys.exit(f"{a.input}: {name} needs exactly one of rel_sigma, sigma")
     sys.path.insert(0, os.path.join(os.path.abspath(a.build), "master", "python"))
     import flexflight
     ssp = os.path.join(a.build, "examples", "arl_finner", "arl_finner.ssp")

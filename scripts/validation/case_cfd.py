@@ -16,7 +16,7 @@ G, MACH = 1.4, 3.0
 def oblique_beta(m, theta, g=G):
     """Weak shock angle for deflection theta: bisection on the θ–β–M relation."""
     f = lambda b: 2 / math.tan(b) * (m * m * math.sin(b) ** 2 - 1) / (m * m * (g + math.cos(2 * b)) + 2) - math.tan(theta)
-    lo, hi = math.asin(1 / m) + 1e-9, None
+    lo = math.asin(1 / m) + 1e-9
     # the weak branch: from the Mach angle up to the angle of the largest deflection
     bs = np.linspace(lo, math.pi / 2 - 1e-6, 2000)
     vals = [f(b) for b in bs]
@@ -111,27 +111,20 @@ def run_cfd(build, source, tmp, name, geo, numbers, cfg):
     return surface, hist
 
 
-def wall_pressure(surface, patch_id_of_wall, keep):
-    cen, area, p, patch = surface
-    sel = (patch == patch_id_of_wall) & keep(cen)
-    return float(np.sum(p[sel] * area[sel]) / np.sum(area[sel])), cen[sel], p[sel]
-
-
 def wedge(build, source, tmp, h=0.01):
     c = Case("CFD: Mach 3 over a 10° ramp (oblique shock)",
              f"flexflight-cfd, Euler, 2nd order, tests/cfd/geo/wedge.geo at h = {h} (slab of prisms), steady to "
              "8 orders. Value: the area-weighted mean wall pressure on the ramp 0.4 < r < 0.9 from the corner. "
              "Reference: the θ–β–M relation (weak shock) and the normal-shock pressure jump at M sin β, solved here.")
     surface, hist = run_cfd(build, source, tmp, "wedge", "wedge", {"h": h},
-                               {"mach": MACH, "cfl": 20, "cfl_start": 2, "max_iterations": 3000})
+                            {"mach": MACH, "cfl": 20, "cfl_start": 2, "max_iterations": 3000})
     beta = oblique_beta(MACH, math.radians(10))
     ref = normal_shock_p(MACH * math.sin(beta))
     p_inf = 101325.0
-    cen, area, p, patch = surface
-    # the ramp wall: the patch whose faces lie on y = x tan 10°, x > 0
+    cen, area, p, _ = surface
+    # the ramp wall: the faces that lie on y = x tan 10°, x > 0
     ramp = np.abs(cen[:, 1] - cen[:, 0] * math.tan(math.radians(10))) < 1e-6
     ramp &= cen[:, 0] > 0
-    ids = np.unique(patch[ramp])
     r = np.linalg.norm(cen[:, :2], axis=1)
     sel = ramp & (r > 0.4) & (r < 0.9)
     p2 = float(np.sum(p[sel] * area[sel]) / np.sum(area[sel]))
@@ -147,8 +140,20 @@ def wedge(build, source, tmp, h=0.01):
     ax.axvspan(0.4, 0.9, color="0.9")
     ax.set_xlabel("distance from the corner [m]"); ax.set_ylabel("p / p∞"); ax.legend(fontsize=7)
     c.figure(fig, "Ramp wall pressure; the shaded band is averaged.")
-    del ids
     return c
+
+
+def cone_pressure(build, source, tmp, deg, h, beta):
+    """Mean wall pressure p_c/p_inf over 0.5 < x < 0.95, and every cone face's x and p/p_inf."""
+    surface, _ = run_cfd(build, source, tmp, f"cone{deg:g}_h{h:g}", "cone",
+                         {"h": h, "cone": deg, "outer": math.degrees(beta) + 8.0},
+                         {"mach": MACH, "cfl": 20, "cfl_start": 2, "max_iterations": 3000})
+    cen, area, p, _ = surface
+    on_cone = np.abs(np.hypot(cen[:, 1], cen[:, 2]) - cen[:, 0] * math.tan(math.radians(deg))) < 1e-3 * cen[:, 0] + 1e-9
+    sel = on_cone & (cen[:, 0] > 0.5) & (cen[:, 0] < 0.95)
+    o = np.argsort(cen[on_cone, 0])
+    return (float(np.sum(p[sel] * area[sel]) / np.sum(area[sel])) / 101325.0,
+            cen[on_cone, 0][o], p[on_cone][o] / 101325.0)
 
 
 def cone(build, source, tmp, deg, h=0.01):
@@ -158,32 +163,15 @@ def cone(build, source, tmp, deg, h=0.01):
              "here (RK4, shooting on the shock angle), surface pressure by the oblique shock and isentropic "
              "compression to the surface Mach number.")
     beta, ref = taylor_maccoll(MACH, math.radians(deg))
-    surface, hist = run_cfd(build, source, tmp, f"cone{deg:g}", "cone",
-                               {"h": h, "cone": deg, "outer": math.degrees(beta) + 8.0},
-                               {"mach": MACH, "cfl": 20, "cfl_start": 2, "max_iterations": 3000})
-    cen, area, p, patch = surface
-    on_cone = np.abs(np.hypot(cen[:, 1], cen[:, 2]) - cen[:, 0] * math.tan(math.radians(deg))) < 1e-3 * cen[:, 0] + 1e-9
-    sel = on_cone & (cen[:, 0] > 0.5) & (cen[:, 0] < 0.95)
-    pc = float(np.sum(p[sel] * area[sel]) / np.sum(area[sel])) / 101325.0
+    pc, x, p = cone_pressure(build, source, tmp, deg, h, beta)
     c.near("cone surface pressure p_c/p∞", pc, ref, 0.01, f"Taylor–Maccoll, shock angle {math.degrees(beta):.3f}°")
     fig, ax = plt.subplots(figsize=(6, 3))
-    o = np.argsort(cen[on_cone, 0])
-    ax.plot(cen[on_cone, 0][o], p[on_cone][o] / 101325.0, ".", ms=2, label="wall (flexflight-cfd)")
+    ax.plot(x, p, ".", ms=2, label="wall (flexflight-cfd)")
     ax.axhline(ref, color="k", lw=0.8, label="Taylor–Maccoll")
     ax.axvspan(0.5, 0.95, color="0.9")
     ax.set_xlabel("x [m]"); ax.set_ylabel("p / p∞"); ax.legend(fontsize=7)
     c.figure(fig, f"{deg:g}° cone surface pressure; the shaded band is averaged.")
     return c
-
-
-def cone_pressure(build, source, tmp, deg, h, beta):
-    surface, _ = run_cfd(build, source, tmp, f"cone{deg:g}_h{h:g}", "cone",
-                         {"h": h, "cone": deg, "outer": math.degrees(beta) + 8.0},
-                         {"mach": MACH, "cfl": 20, "cfl_start": 2, "max_iterations": 3000})
-    cen, area, p, _ = surface
-    on_cone = np.abs(np.hypot(cen[:, 1], cen[:, 2]) - cen[:, 0] * math.tan(math.radians(deg))) < 1e-3 * cen[:, 0] + 1e-9
-    sel = on_cone & (cen[:, 0] > 0.5) & (cen[:, 0] < 0.95)
-    return float(np.sum(p[sel] * area[sel]) / np.sum(area[sel])) / 101325.0
 
 
 def grid_convergence(build, source, tmp, deg=10.0):
@@ -195,7 +183,7 @@ def grid_convergence(build, source, tmp, deg=10.0):
              "limiter) and the Taylor–Maccoll value for the extrapolated pressure.")
     beta, ref = taylor_maccoll(MACH, math.radians(deg))
     hs = [0.04, 0.02, 0.01]
-    f = [cone_pressure(build, source, tmp, deg, h, beta) for h in hs]
+    f = [cone_pressure(build, source, tmp, deg, h, beta)[0] for h in hs]
     r = 2.0
     if (f[0] - f[1]) * (f[1] - f[2]) <= 0:
         c.notes.append(f"non-monotone convergence: {f}")
