@@ -15,7 +15,8 @@ import traceback
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
-MODULES = ["case_rigid_body", "case_linear_theory", "case_beam", "case_flexible_missile", "case_cfd", "case_fmi"]
+MODULES = ["case_rigid_body", "case_linear_theory", "case_beam", "case_flexible_missile", "case_cfd", "case_fmi",
+           "case_ctest"]
 
 
 def main():
@@ -40,7 +41,7 @@ def main():
                 got = [report.Case(f"{name}: {getattr(run, '__name__', 'case')}", failure=traceback.format_exc())]
             dt = (time.time() - t0) / len(got)
             for c in got:
-                c.seconds = dt
+                c.seconds = c.seconds or dt
                 cases.append(c)
                 n_ok = sum(ch.passed for ch in c.checks)
                 print(f"{'pass' if c.passed else 'FAIL'}  {c.title}: {n_ok}/{len(c.checks)} checks, {dt:.1f} s",
@@ -55,8 +56,9 @@ def main():
     path = os.path.join(args.out, "index.html")
     header = (f"Build {build}; {os.cpu_count()} cores; load average before the run "
               f"{os.getloadavg()[0]:.2f}; total wall time {time.time() - t_all:.0f} s. Every reference is "
-              "computed in scripts/validation/ (closed forms, conservation laws, the paper's findings as "
-              "orderings), never copied from a run.")
+              "computed in scripts/validation/ (closed forms, conservation laws, ODEs integrated there, the "
+              "paper's findings as orderings) or, for the C++ validation tests at the end, in those tests; "
+              "none is copied from a run.")
     report.write_html(path, cases, header)
     ok = all(c.passed for c in cases)
     print(f"{'all cases pass' if ok else 'SOME CASES FAIL'}: {path} ({time.time() - t_all:.0f} s)")
