@@ -29,7 +29,7 @@ def main():
     sys.path.insert(0, os.path.join(build, "master", "python"))
     import report  # noqa: E402  (after the path: it imports matplotlib)
 
-    cases, t_all = [], time.time()
+    cases, t_all, load0 = [], time.time(), os.getloadavg()[0]
     for name in args.only or MODULES:
         mod = __import__(name)
         for run in mod.cases(build):
@@ -55,7 +55,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     path = os.path.join(args.out, "index.html")
     header = (f"Build {build}; {os.cpu_count()} cores; load average before the run "
-              f"{os.getloadavg()[0]:.2f}; total wall time {time.time() - t_all:.0f} s. Every reference is "
+              f"{load0:.2f}; total wall time {time.time() - t_all:.0f} s. Every reference is "
               "computed in scripts/validation/ (closed forms, conservation laws, ODEs integrated there, the "
               "paper's findings as orderings) or, for the C++ validation tests at the end, in those tests; "
               "none is copied from a run.")
