@@ -36,7 +36,8 @@ def run_ctest(build):
         junit = os.path.join(tmp, "ctest.xml")
         names = "|".join(LIBRARY_TESTS)
         subprocess.run(["ctest", "--test-dir", build, "-R", f"^({names})$", "-j", str(os.cpu_count() or 2),
-                        "--output-junit", junit, "--timeout", "600"], capture_output=True, text=True)
+                        "--output-junit", junit, "--timeout", "600",
+                        "--test-output-size-passed", "1000000", "--test-output-size-failed", "1000000"], capture_output=True, text=True)
         if not os.path.exists(junit):
             raise RuntimeError("ctest wrote no results (is the build complete?)")
         return {tc.get("name"): tc for tc in ET.parse(junit).getroot().iter("testcase")}
@@ -64,8 +65,9 @@ def cases(build):
             if not c.checks:  # not a GoogleTest program: the test's own verdict
                 c.checks.append(_row(name, "OK" if tc.get("status") == "run" else "FAILED", src))
             figures = [l.strip() for l in out.splitlines()
-                       if l.strip() and not l.startswith("[") and FIGURE.search(l) and len(l) < 400]
-            c.notes.extend(figures[:20])
+                       if l.strip() and (not l.startswith("[") or l.startswith("[measured]")) and FIGURE.search(l)
+                       and len(l) < 400 and not l.startswith("Running main")]
+            c.notes.extend(figures[:30])
             return c
         run.__name__ = name
         return run

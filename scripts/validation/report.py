@@ -106,7 +106,7 @@ def write_html(path, cases, header):
     for i, c in enumerate(cases):
         out.append(f"<tr><td><a href='#c{i}'>{html.escape(c.title)}</a></td>"
                    f"<td class='num'>{sum(ch.passed for ch in c.checks)} / {len(c.checks)}</td>"
-                   f"<td class='num'>{c.seconds:.1f} s</td>"
+                   f"<td class='num'>{c.seconds:.2f} s</td>"
                    f"<td class='{'pass' if c.passed else 'fail'}'>{'pass' if c.passed else 'FAIL'}</td></tr>")
     out.append("</table>")
     for i, c in enumerate(cases):

@@ -44,7 +44,7 @@ def main():
                 c.seconds = c.seconds or dt
                 cases.append(c)
                 n_ok = sum(ch.passed for ch in c.checks)
-                print(f"{'pass' if c.passed else 'FAIL'}  {c.title}: {n_ok}/{len(c.checks)} checks, {dt:.1f} s",
+                print(f"{'pass' if c.passed else 'FAIL'}  {c.title}: {n_ok}/{len(c.checks)} checks, {c.seconds:.1f} s",
                       flush=True)
                 for ch in c.checks:
                     if not ch.passed:
