@@ -33,6 +33,7 @@ add_library(ff_master STATIC
   run/src/initialization.cpp
   run/src/csv_recorder.cpp
   run/src/progress_bar.cpp
+  run/src/discard_handler.cpp
   run/src/simulation.cpp)
 target_include_directories(ff_master PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/system/include

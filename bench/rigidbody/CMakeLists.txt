@@ -1,5 +1,6 @@
 # One doStep of 1e-5 s of a body rolling at 2500 rad/s (the ARL projectile's
-# roll rate), Adams vs BDF: in the library, and through the FMU's C API.
+# roll rate), explicit Runge–Kutta vs Adams vs BDF: in the library, and
+# through the FMU's C API.
 add_executable(bench_rigidbody bench_dostep.cpp)
 target_link_libraries(bench_rigidbody PRIVATE ff_rigidbody benchmark::benchmark)
 ff_target_warnings(bench_rigidbody)

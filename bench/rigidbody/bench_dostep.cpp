@@ -1,6 +1,8 @@
 // Cost of one communication step of the rigid body in the physics library:
 // h = 1e-5 s, roll rate 2500 rad/s with small pitch and yaw rates and
-// aerodynamic-like constant loads, the FMU's default tolerances.
+// aerodynamic-like constant loads, the FMU's default tolerances. The explicit
+// Runge–Kutta starts every step with the internal step the previous one
+// proposed, as the FMU does.
 #include <flexflight/rigidbody/propagator.hpp>
 
 #include <benchmark/benchmark.h>
@@ -30,16 +32,17 @@ void BM_LibraryDoStep(benchmark::State& bench, Method method) {
   StepReport report;
   long steps = 0, rhs = 0;
   for (auto _ : bench) {
-    s = prop.advance(s, 1e-5, loads, &report);
+    s = prop.advance(s, 1e-5, loads, &report, report.stats.next_step);
     steps += report.stats.steps;
     rhs += report.stats.rhs_evaluations;
     benchmark::DoNotOptimize(s);
   }
-  bench.counters["cvode_steps"] =
+  bench.counters["internal_steps"] =
       benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
   bench.counters["rhs_evals"] =
       benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kAvgIterations);
 }
+BENCHMARK_CAPTURE(BM_LibraryDoStep, Erk, Method::Erk);
 BENCHMARK_CAPTURE(BM_LibraryDoStep, Adams, Method::Adams);
 BENCHMARK_CAPTURE(BM_LibraryDoStep, Bdf, Method::Bdf);
 

@@ -5,8 +5,8 @@ usage: plot.py RESULTS.csv OUTDIR
 
 Writes OUTDIR/arl_pitch_yaw.png (pitch and yaw angle against range), OUTDIR/arl_swerve.png
 (y and z against range) and OUTDIR/arl_yaw_spin.png (total angle of attack, spin), and prints
-the range, time of flight, Mach numbers and the epicyclic (fast and slow) frequencies and damping
-rates fitted to the complex yaw xi(s) = (v - e)_y + i (v - e)_z (v the velocity direction, e the
+the initial and the largest total angle of attack, the range, time of flight, Mach numbers and
+the epicyclic (fast and slow) frequencies and damping rates fitted to the complex yaw xi(s) = (v - e)_y + i (v - e)_z (v the velocity direction, e the
 body axis, inertial axes) by linear prediction in arc length s. Needs python3-matplotlib.
 """
 import csv
@@ -69,10 +69,10 @@ def main():
     fig.savefig(f"{out}/arl_pitch_yaw.png", dpi=120)
 
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    ax.plot(x, c["body.r_I[2]"] * 1e3, label="y (right)")
-    ax.plot(x, c["body.r_I[3]"] * 1e3, label="z (down)")
+    ax.plot(x, c["body.r_I[2]"], label="y (right)")
+    ax.plot(x, c["body.r_I[3]"], label="z (down)")
     ax.set_xlabel("range x [m]")
-    ax.set_ylabel("lateral position [mm]")
+    ax.set_ylabel("lateral position [m]")
     ax.set_title("ARL finned projectile: swerve and drop")
     ax.grid(True)
     ax.legend()
@@ -91,7 +91,9 @@ def main():
     fig.savefig(f"{out}/arl_yaw_spin.png", dpi=120)
 
     modes = epicyclic_modes(s, complex_yaw(c))
-    print(f"range {x[-1]:.2f} m in {c['time'][-1]:.4f} s; Mach {c['flow.mach'][0]:.3f} -> "
+    print(f"initial total angle of attack {c['body.alpha_total'][0] * deg:.4f} deg "
+          f"(body axis against the velocity at t = 0)")
+    print(f"range {x[-1] - x[0]:.2f} m (x {x[0]:.3f} -> {x[-1]:.3f} m) in {c['time'][-1]:.4f} s; Mach {c['flow.mach'][0]:.3f} -> "
           f"{c['flow.mach'][-1]:.3f}; spin {c['body.omega_B[1]'][0]:.0f} -> "
           f"{c['body.omega_B[1]'][-1]:.0f} rad/s; max total yaw "
           f"{np.max(c['body.alpha_total']) * deg:.3f} deg")

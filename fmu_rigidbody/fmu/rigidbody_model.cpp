@@ -26,14 +26,15 @@ RigidBodyModel::RigidBodyModel(const fmi::ModelContext& context) : Model(context
   // Units (and the deg display units) come from the SI catalogue of modeldesc.
   t.add_type(
       {"RigidBody.Method",
-       "CVODE linear multistep method",
+       "integration method",
        md::VarType::Enumeration,
        "",
        "",
        std::nullopt,
        std::nullopt,
-       {{"adams", Adams, "Adams-Moulton with fixed-point iteration (non-stiff, default)"},
-        {"bdf", Bdf, "BDF with Newton iteration and a dense difference-quotient Jacobian"}}});
+       {{"adams", Adams, "CVODE Adams-Moulton with fixed-point iteration"},
+        {"bdf", Bdf, "CVODE BDF with Newton iteration and a dense difference-quotient Jacobian"},
+        {"erk", Erk, "ARKODE explicit Runge-Kutta, Dormand-Prince 7-4-5 (one-step; default)"}}});
   register_parameters();
   register_inputs_and_outputs();
   vr_F_B_ = three(t.value_references("F_B"));
@@ -75,14 +76,16 @@ void RigidBodyModel::register_parameters() {
       .parameter()
       .unit("rad/s")
       .display_unit("deg/s");
-  t.real("rtol", rtol_, "CVODE relative tolerance").parameter().min(0.0).max(1.0);
-  t.real("atol", atol_, "CVODE absolute tolerance (every state component)").parameter().min(0.0);
-  t.real("max_step", max_step_, "largest CVODE internal step, 0 for no limit")
+  t.real("rtol", rtol_, "integrator relative tolerance").parameter().min(0.0).max(1.0);
+  t.real("atol", atol_, "integrator absolute tolerance (every state component)")
+      .parameter()
+      .min(0.0);
+  t.real("max_step", max_step_, "largest internal step, 0 for no limit")
       .parameter()
       .unit("s")
       .min(0.0);
-  t.enumeration("method", "RigidBody.Method", method_, "CVODE method").parameter();
-  t.integer("max_steps", max_steps_, "most CVODE steps in one doStep").parameter().min(1);
+  t.enumeration("method", "RigidBody.Method", method_, "integration method").parameter();
+  t.integer("max_steps", max_steps_, "most internal steps in one doStep").parameter().min(1);
 }
 
 void RigidBodyModel::register_inputs_and_outputs() {
@@ -140,6 +143,10 @@ void RigidBodyModel::register_inputs_and_outputs() {
       .unit("rad")
       .display_unit("deg")
       .depends_on({"v_I0", "euler0"});
+  t.real("erk_step", erk_step_,
+         "explicit Runge-Kutta: first internal step of the next doStep (0: estimated)")
+      .local()
+      .unit("s");
 }
 
 fmi::ModelInfo RigidBodyModel::info() const {
@@ -147,7 +154,8 @@ fmi::ModelInfo RigidBodyModel::info() const {
   i.model_name = "RigidBody";
   i.model_identifier = "RigidBody";
   i.description =
-      "6-DOF rigid-body flight dynamics over a flat earth (quaternion attitude, SUNDIALS CVODE)";
+      "6-DOF rigid-body flight dynamics over a flat earth (quaternion attitude, SUNDIALS ARKODE "
+      "explicit Runge-Kutta or CVODE)";
   i.version = "1.0";
   i.capabilities.can_handle_variable_communication_step_size = true;
   i.capabilities.can_interpolate_inputs = true;
@@ -159,11 +167,11 @@ fmi::ModelInfo RigidBodyModel::info() const {
 
 void RigidBodyModel::configure() {
   IntegratorSettings s;
-  if (method_ != Adams && method_ != Bdf) {
-    throw std::invalid_argument("method must be 1 (adams) or 2 (bdf), got " +
+  if (method_ != Adams && method_ != Bdf && method_ != Erk) {
+    throw std::invalid_argument("method must be 1 (adams), 2 (bdf) or 3 (erk), got " +
                                 std::to_string(method_));
   }
-  s.method = method_ == Bdf ? Method::Bdf : Method::Adams;
+  s.method = method_ == Bdf ? Method::Bdf : method_ == Adams ? Method::Adams : Method::Erk;
   s.rtol = rtol_;
   s.atol = atol_;
   s.max_step = max_step_;
@@ -179,6 +187,7 @@ void RigidBodyModel::load_initial_state() {
   s.q = quat_from_euler321({euler0_[0], euler0_[1], euler0_[2]});
   s.omega_B = vec(omega_B0_);
   store(s);
+  erk_step_ = 0.0;
 }
 
 State RigidBodyModel::state() const {
@@ -248,7 +257,10 @@ void RigidBodyModel::exit_initialization() {
   update_outputs(l.F_B, l.M_B);
   in_initialization_ = false;
   std::ostringstream msg;
-  msg << "RigidBody: mass " << mass_ << " kg, CVODE " << (method_ == Bdf ? "BDF" : "Adams")
+  msg << "RigidBody: mass " << mass_ << " kg, "
+      << (method_ == Bdf     ? "CVODE BDF"
+          : method_ == Adams ? "CVODE Adams"
+                             : "ARKODE ERK")
       << ", rtol " << rtol_ << ", atol " << atol_;
   logger().info(msg.str());
 }
@@ -271,8 +283,10 @@ void RigidBodyModel::compute_outputs() {
 void RigidBodyModel::do_step(double /*t*/, double h) {
   if (!propagator_) configure();
   const Loads l = loads();
-  const State next = propagator_->advance(state(), h, l);
+  StepReport report;
+  const State next = propagator_->advance(state(), h, l, &report, erk_step_);
   store(next);
+  erk_step_ = report.stats.next_step;
   // Outputs at the step's end, with the inputs as interpolated there.
   update_outputs(l.force(h), l.moment(h));
 }

@@ -1,3 +1,5 @@
+#include "sundials_handles.hpp"
+
 #include <flexflight/rigidbody/cvode_integrator.hpp>
 
 #include <cvode/cvode.h>
@@ -18,42 +20,17 @@
 
 namespace ff::rb {
 
-void IntegratorSettings::validate() const {
-  auto fail = [](const char* name, double value, const char* rule) {
-    std::ostringstream msg;
-    msg << name << " must be " << rule << ", got " << value;
-    throw std::invalid_argument(msg.str());
-  };
-  if (!std::isfinite(rtol) || rtol <= 0.0 || rtol >= 1.0) fail("rtol", rtol, "in (0, 1)");
-  if (!std::isfinite(atol) || atol <= 0.0) fail("atol", atol, "finite and > 0");
-  if (max_steps <= 0) fail("max_steps", static_cast<double>(max_steps), "> 0");
-  if (!std::isfinite(max_step) || max_step < 0.0) fail("max_step", max_step, ">= 0 (0: no limit)");
-}
-
 namespace {
-
-// Owners of the SUNDIALS handles, freed in reverse order of declaration.
-struct ContextFree {
-  void operator()(SUNContext c) const { SUNContext_Free(&c); }
-};
-struct VectorFree {
-  void operator()(N_Vector v) const { N_VDestroy(v); }
-};
-struct MatrixFree {
-  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
-};
-struct LinearSolverFree {
-  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
-};
-struct NonlinearSolverFree {
-  void operator()(SUNNonlinearSolver s) const { SUNNonlinSolFree(s); }
-};
 struct CvodeFree {
   void operator()(void* mem) const { CVodeFree(&mem); }
 };
-template <class Handle, class Free>
-using Owned = std::unique_ptr<std::remove_pointer_t<Handle>, Free>;
-
+using sundials::check_created;
+using sundials::ContextFree;
+using sundials::LinearSolverFree;
+using sundials::MatrixFree;
+using sundials::NonlinearSolverFree;
+using sundials::Owned;
+using sundials::VectorFree;
 }  // namespace
 
 struct CvodeIntegrator::Impl {
@@ -91,20 +68,14 @@ struct CvodeIntegrator::Impl {
   }
 };
 
-namespace {
-void check_created(const void* handle, const char* what) {
-  if (handle == nullptr)
-    throw std::runtime_error(std::string("SUNDIALS: could not create ") + what);
-}
-}  // namespace
-
 CvodeIntegrator::CvodeIntegrator(std::size_t size, const IntegratorSettings& settings)
     : size_(size), settings_(settings), impl_(std::make_unique<Impl>()) {
   settings_.validate();
+  if (settings_.method == Method::Erk)
+    throw std::invalid_argument("CvodeIntegrator: the method must be adams or bdf");
   if (size == 0) throw std::invalid_argument("CvodeIntegrator: the system has no state");
-  SUNContext ctx = nullptr;
-  if (SUNContext_Create(nullptr, &ctx) != 0) check_created(nullptr, "a SUNContext");
-  impl_->context.reset(ctx);
+  impl_->context = sundials::make_context();
+  SUNContext ctx = impl_->context.get();
   impl_->y.reset(N_VNew_Serial(static_cast<sunindextype>(size), ctx));
   check_created(impl_->y.get(), "an N_Vector");
   N_VConst(0.0, impl_->y.get());
@@ -147,7 +118,7 @@ void CvodeIntegrator::check(int flag, const char* call) const {
 }
 
 IntegrationStats CvodeIntegrator::integrate(OdeSystem& system, double t0, double t1,
-                                            std::span<double> y) {
+                                            std::span<double> y, double /*first_step*/) {
   if (y.size() != size_) throw std::invalid_argument("CvodeIntegrator: state size mismatch");
   if (!(t1 > t0)) {
     std::ostringstream msg;

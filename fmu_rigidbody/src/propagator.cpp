@@ -34,10 +34,10 @@ class RigidBodyPropagator::System final : public OdeSystem {
 
 RigidBodyPropagator::RigidBodyPropagator(RigidBodyDynamics dynamics,
                                          const IntegratorSettings& settings)
-    : dynamics_(std::move(dynamics)), integrator_(State::size, settings) {}
+    : dynamics_(std::move(dynamics)), integrator_(make_integrator(State::size, settings)) {}
 
-State RigidBodyPropagator::advance(const State& s, double h, const Loads& loads,
-                                   StepReport* report) {
+State RigidBodyPropagator::advance(const State& s, double h, const Loads& loads, StepReport* report,
+                                   double first_step) {
   require_finite(loads.F_B, "F_B");
   require_finite(loads.M_B, "M_B");
   require_finite(loads.dF_B, "der(F_B)");
@@ -58,7 +58,7 @@ State RigidBodyPropagator::advance(const State& s, double h, const Loads& loads,
   start.q.normalize();
   start.pack(y);
   System system(dynamics_, loads);
-  const IntegrationStats stats = integrator_.integrate(system, 0.0, h, y);
+  const IntegrationStats stats = integrator_->integrate(system, 0.0, h, y, first_step);
   State end = State::unpack(y);
   const double norm = end.q.norm();
   end.q.coeffs() /= norm;

@@ -131,6 +131,7 @@ int run_command(const RunArgs& a) {
     if (control != nullptr) say("step control: " + control->report());
     switch (r.outcome) {
       case master::RunOutcome::Completed:
+      case master::RunOutcome::Terminated:  // an FMU ended the simulation (FMI 2.0)
         return app::kOk;
       case master::RunOutcome::Interrupted:
         return app::kInterrupted;

@@ -1,10 +1,15 @@
 // The default flight case end to end: `flexflight run arl_finner.ssp` (the
-// README's command) with the packed RigidBody and Flow FMUs; checks the run
-// time, the initial alignment of the body axis with the velocity (DESIGN.md:
-// within about 0.3 deg), the range, and the pitch/yaw epicyclic motion against
-// McCoy's linear theory with the shipped coefficients at the mean flight
-// condition (the run has gravity and Mach-dependent coefficients, so the
-// tolerances are wider than the clean linear-theory test's).
+// README's command) with the packed RigidBody and Flow FMUs, from the paper's
+// Tab. 1 (../shared/cases/arl_finner.md). Checks the run time, the conversion
+// of Tab. 1 into our frames both ways (the values typed in here from the
+// table, against the run's state at t = 0), the initial total angle of attack
+// (DESIGN.md: a few tenths of a degree, derived in the paper's own frame), the
+// range, the largest yaw against linear theory's epicyclic arms from the
+// initial state; and, on a small-yaw variant of the same system (the linear
+// coefficient regime), the pitch/yaw epicyclic motion against McCoy's linear
+// theory with the shipped coefficients at the mean flight condition (the run
+// has gravity and Mach-dependent coefficients, so the tolerances are wider
+// than the clean linear-theory test's).
 #include "csv_columns.hpp"
 #include "fmu_testing.hpp"
 
@@ -15,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -52,20 +58,53 @@ struct ArlRun {
   }
 };
 
+ArlRun fly(const std::string& name, const std::string& settings) {
+  ArlRun out;
+  const std::string csv = name + ".csv";
+  const std::string cmd = "'" + env("FF_FLEXFLIGHT") + "' run '" + env("FF_ARL_SSP") +
+                          "' --no-progress --every 10 " + settings + " -o " + csv + " > " + name +
+                          ".log 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = std::system(cmd.c_str());
+  out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (rc != 0) throw std::runtime_error(cmd + " failed (see " + name + ".log)");
+  out.c = ff::testing::read_csv_columns(csv);
+  return out;
+}
+
+// The shipped case: Tab. 1.
 const ArlRun& run() {
-  static const ArlRun r = [] {
-    ArlRun out;
-    const std::string csv = "arl_finner_test.csv";
-    const std::string cmd = "'" + env("FF_FLEXFLIGHT") + "' run '" + env("FF_ARL_SSP") +
-                            "' --no-progress --every 10 -o " + csv + " > arl_finner_test.log 2>&1";
-    const auto t0 = std::chrono::steady_clock::now();
-    const int rc = std::system(cmd.c_str());
-    out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (rc != 0) throw std::runtime_error(cmd + " failed (see arl_finner_test.log)");
-    out.c = ff::testing::read_csv_columns(csv);
-    return out;
-  }();
+  static const ArlRun r = fly("arl_finner_test", "");
   return r;
+}
+
+// Small yaw: body axis 0.22 deg off the velocity, transverse rates 3 and -2 rad/s.
+const ArlRun& small_yaw_run() {
+  static const ArlRun r =
+      fly("arl_finner_small_yaw",
+          "--set body.v_I0[1]=1020.88 --set body.v_I0[2]=0 --set body.v_I0[3]=0 "
+          "--set body.euler0[1]=0.0017453 --set body.euler0[2]=0.0034907 --set body.euler0[3]=0 "
+          "--set body.omega_B0[1]=2500 --set body.omega_B0[2]=3 --set body.omega_B0[3]=-2");
+  return r;
+}
+
+// Tab. 1 as the paper prints it (x downrange, y left, z up).
+struct Table1 {
+  Eigen::Vector3d r{4.593, -0.200, -0.159};         // C.G. position [m]
+  Eigen::Vector3d v{1030.81, 22.064, 86.278};       // C.G. velocity [m/s]
+  double phi = 2.051, theta = 0.088, psi = -0.023;  // Euler angles about X, Y, Z [rad]
+  Eigen::Vector3d omega{2518.39, -52.802, 22.233};  // body rates [rad/s]
+};
+
+// The paper's body axis in its own axes: T_B-I's first row.
+Eigen::Vector3d paper_body_axis(const Table1& t) {
+  return {std::cos(t.theta) * std::cos(t.psi), -std::cos(t.theta) * std::sin(t.psi),
+          std::sin(t.theta)};
+}
+
+double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 /
+         std::numbers::pi;
 }
 
 TEST(ArlCase, ShippedSystemFilesAreSchemaValid) {
@@ -83,23 +122,52 @@ TEST(ArlCase, ShippedSystemFilesAreSchemaValid) {
 TEST(ArlCase, RunsInUnderFiveSeconds) {
   std::printf("  flexflight run arl_finner.ssp: %.3f s wall, %zu rows\n", run().wall, run().rows());
   EXPECT_LT(run().wall, 5.0);
-  EXPECT_NEAR(run().at("body.r_I[1]", run().rows() - 1), 100.0, 5.0);  // the paper's ~100 m
+  const double range = run().at("body.r_I[1]", run().rows() - 1) - run().at("body.r_I[1]", 0);
+  EXPECT_NEAR(range, 100.0, 5.0);  // the paper's ~100 m
 }
 
-TEST(ArlCase, BodyAxisStartsWithinAThirdOfADegreeOfTheVelocity) {
-  const Eigen::Vector3d e = run().quat(0).toRotationMatrix().col(0);
-  const Eigen::Vector3d v = run().vec("body.v_I", 0).normalized();
-  const double angle = std::acos(std::min(1.0, e.dot(v))) * 180 / std::numbers::pi;
-  std::printf("  initial angle between body axis and velocity: %.3f deg\n", angle);
-  EXPECT_LT(angle, 0.3);
-}
-
-TEST(ArlCase, EpicyclicMotionFollowsLinearTheory) {
+TEST(ArlCase, TableOneConvertsIntoOurFramesAndBack) {
+  const Table1 t;
   const ArlRun& r = run();
-  // Complex yaw against arc length, resampled on a uniform grid.
-  std::vector<double> s{0.0};
-  std::vector<cd> xi;
-  double V_sum = 0, p_sum = 0, rho_sum = 0, M_sum = 0;
+  // Forward: y and z change sign; the Euler angles keep their values; p stays, q and r flip.
+  const Eigen::Vector3d flip(1.0, -1.0, -1.0);
+  EXPECT_LT((r.vec("body.r_I", 0) - flip.cwiseProduct(t.r)).norm(), 1e-12);
+  EXPECT_LT((r.vec("body.v_I", 0) - flip.cwiseProduct(t.v)).norm(), 1e-9);
+  EXPECT_LT((r.vec("body.omega_B", 0) - flip.cwiseProduct(t.omega)).norm(), 1e-9);
+  // Back: the run's attitude at t = 0 in the paper's frame. Our body x axis,
+  // turned into the paper's axes, is the first row of its T_B-I; our Euler
+  // angles 3-2-1 from the quaternion are its (psi, theta, phi).
+  const Eigen::Matrix3d R = r.quat(0).normalized().toRotationMatrix();  // body -> inertial
+  const Eigen::Vector3d axis_paper = flip.cwiseProduct(Eigen::Vector3d(R.col(0)));
+  EXPECT_LT((axis_paper - paper_body_axis(t)).norm(), 1e-12);
+  EXPECT_NEAR(r.at("body.euler[1]", 0), t.psi, 1e-12);
+  EXPECT_NEAR(r.at("body.euler[2]", 0), t.theta, 1e-12);
+  EXPECT_NEAR(r.at("body.euler[3]", 0), t.phi, 1e-12);
+  // The paper's body y', z' axes are ours turned by pi about x.
+  const Eigen::Vector3d y_paper = -flip.cwiseProduct(Eigen::Vector3d(R.col(1)));
+  const Eigen::Vector3d omega_I_paper = flip.cwiseProduct(R * r.vec("body.omega_B", 0));
+  EXPECT_NEAR(omega_I_paper.dot(y_paper), t.omega.y(), 1e-9);
+}
+
+TEST(ArlCase, InitialTotalAngleOfAttackIsAFewTenthsOfADegree) {
+  // Derived in the paper's frame alone (its body axis against its velocity),
+  // and in ours (the run's body axis against its velocity, and alpha_total).
+  const Table1 t;
+  const double paper = angle_deg(paper_body_axis(t), t.v);
+  const Eigen::Vector3d e = run().quat(0).toRotationMatrix().col(0);
+  const double ours = angle_deg(e, run().vec("body.v_I", 0));
+  std::printf("  initial total angle of attack: %.4f deg (paper's frame), %.4f deg (run)\n", paper,
+              ours);
+  EXPECT_NEAR(ours, paper, 1e-9);
+  EXPECT_NEAR(run().at("body.alpha_total", 0) * 180 / std::numbers::pi, paper, 1e-9);
+  EXPECT_GT(paper, 0.1);
+  EXPECT_LT(paper, 0.3);  // DESIGN.md: within about 0.3 deg
+}
+
+// Complex yaw xi = (v - e)_y + i (v - e)_z against arc length.
+void complex_yaw(const ArlRun& r, std::vector<double>& s, std::vector<cd>& xi) {
+  s.assign(1, 0.0);
+  xi.clear();
   for (std::size_t i = 0; i < r.rows(); ++i) {
     const Eigen::Vector3d v = r.vec("body.v_I", i);
     const Eigen::Vector3d e = r.quat(i).toRotationMatrix().col(0), u = v.normalized();
@@ -107,8 +175,61 @@ TEST(ArlCase, EpicyclicMotionFollowsLinearTheory) {
     if (i > 0)
       s.push_back(s.back() + 0.5 * (v.norm() + r.vec("body.v_I", i - 1).norm()) *
                                  (r.at("time", i) - r.at("time", i - 1)));
-    V_sum += v.norm(), p_sum += r.at("body.omega_B[1]", i), rho_sum += r.at("flow.rho", i);
-    M_sum += r.at("flow.mach", i);
+  }
+}
+
+TEST(ArlCase, LargestYawMatchesTheEpicyclicArmsOfTheInitialState) {
+  // Linear theory at t = 0: xi = K_f e^{phi_f s} + K_s e^{phi_s s} with
+  // phi = i (P +- D) / 2 (no damping), from xi(0) and xi'(0) = the transverse
+  // angular velocity in inertial axes over V (the yaw of the velocity turns
+  // slowly). The largest |xi| is then about |K_f| + |K_s|; the run adds the
+  // damping (smaller) and the crossflow terms (Cm2 > 0 weakens the restoring
+  // moment: larger): within 25 %.
+  const ArlRun& r = run();
+  const double V = r.vec("body.v_I", 0).norm(), p = r.at("body.omega_B[1]", 0);
+  const auto c = ff::aero::CoefficientTable::read_csv(
+                     ff::master::ImportedFmu(ff::testing::fmu_path("Flow")).resources() /
+                     "arl_finner_coefficients.csv")
+                     .at(r.at("flow.mach", 0));
+  const double rho = r.at("flow.rho", 0), S = 0.25 * std::numbers::pi * d * d;
+  const double P = Ixx * p / (Iyy * V), M = rho * S * d * c.Cma / (2 * Iyy);
+  const double D = std::sqrt(P * P - 4 * M);
+  const cd phi_f(0.0, (P + D) / 2), phi_s(0.0, (P - D) / 2);
+  std::vector<double> s;
+  std::vector<cd> xi;
+  complex_yaw(r, s, xi);
+  const Eigen::Matrix3d R = r.quat(0).toRotationMatrix();
+  const Eigen::Vector3d w_I = R * r.vec("body.omega_B", 0);
+  // e' = (w x e) / V; xi' = -(e')_y - i (e')_z.
+  const Eigen::Vector3d de = w_I.cross(Eigen::Vector3d(R.col(0))) / V;
+  const cd xi0 = xi[0], dxi0(-de.y(), -de.z());
+  const cd K_f = (dxi0 - phi_s * xi0) / (phi_f - phi_s), K_s = xi0 - K_f;
+  double largest = 0.0, largest_total = 0.0;
+  for (std::size_t i = 0; i < xi.size(); ++i) {
+    largest = std::max(largest, std::abs(xi[i]));
+    largest_total = std::max(largest_total, r.at("body.alpha_total", i));
+  }
+  const double predicted = std::abs(K_f) + std::abs(K_s);
+  std::printf(
+      "  largest |xi| %.3f deg (alpha_total %.3f deg), linear-theory arms %.3f + %.3f "
+      "= %.3f deg\n",
+      std::asin(largest) * 180 / std::numbers::pi, largest_total * 180 / std::numbers::pi,
+      std::abs(K_f) * 180 / std::numbers::pi, std::abs(K_s) * 180 / std::numbers::pi,
+      predicted * 180 / std::numbers::pi);
+  EXPECT_NEAR(largest / predicted, 1.0, 0.25);
+  EXPECT_GT(largest_total * 180 / std::numbers::pi, 2.0);  // "several degrees"
+}
+
+TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
+  const ArlRun& r = small_yaw_run();
+  // Complex yaw against arc length, resampled on a uniform grid.
+  std::vector<double> s;
+  std::vector<cd> xi;
+  complex_yaw(r, s, xi);
+  double V_sum = 0, p_sum = 0, rho_sum = 0, M_sum = 0;
+  for (std::size_t i = 0; i < r.rows(); ++i) {
+    V_sum += r.vec("body.v_I", i).norm(), p_sum += r.at("body.omega_B[1]", i);
+    rho_sum += r.at("flow.rho", i), M_sum += r.at("flow.mach", i);
   }
   const double n = static_cast<double>(r.rows());
   const double V = V_sum / n, p = p_sum / n, rho = rho_sum / n, mach = M_sum / n;

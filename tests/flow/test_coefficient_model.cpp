@@ -1,10 +1,12 @@
 // The coefficient model against its defining formulas (aeroballistic
 // formulation), reference-point transfer, roll-angle invariance and the CSV
-// reader's errors.
+// reader's errors; its yaw-squared terms (CN2, Cm2) against the strip model's
+// viscous crossflow and Allen & Perkins' closed form for a cone-cylinder.
 #include "flow_test_util.hpp"
 
 #include <flexflight/aero/coefficient_model.hpp>
 #include <flexflight/aero/csv_table.hpp>
+#include <flexflight/aero/strip_model.hpp>
 
 #include <Eigen/Geometry>
 
@@ -110,6 +112,78 @@ TEST(CoefficientModel, RateTermsRollDrivingAndMagnus) {
   EXPECT_NEAR(L.M_B.y(), qsd * (c.Cma * std::sin(alpha) + c.Cmq * q * d / V), 1e-9 * qsd);
   EXPECT_NEAR(L.M_B.z(), qsd * (P * c.Cmpa * std::sin(alpha) + c.Cmq * r * d / V), 1e-9 * qsd);
   EXPECT_NEAR(L.F_B.y(), fc.qbar * S * P * c.CNpa * std::sin(alpha), 1e-9 * fc.qbar * S);
+}
+
+TEST(CoefficientModel, YawSquaredTermsFollowTheDefinitions) {
+  CoefficientTable base = two_rows();
+  std::vector<AeroCoefficients> rows = base.rows();
+  for (auto& r : rows) r.CN2 = 4.0, r.Cm2 = 1.5;
+  const CoefficientModel m(CoefficientTable(rows), ref(0.1, 0.1));
+  for (double alpha : {0.02, 0.15, -0.3}) {
+    const auto fc = condition(680.0, alpha);
+    const auto c = m.coefficients(fc.mach);
+    const auto L = m.loads(fc);
+    const double qs = fc.qbar * S, sa = std::sin(alpha), s2 = sa * std::abs(sa);
+    // Odd in alpha: the sin^2 term keeps the sign of the cross-flow.
+    EXPECT_NEAR(L.F_B.z(), -qs * (c.CNa * sa + c.CN2 * s2), 1e-9 * qs) << alpha;
+    EXPECT_NEAR(L.M_B.y(), qs * d * (c.Cma * sa + c.Cm2 * s2), 1e-9 * qs * d) << alpha;
+  }
+}
+
+// A cone-cylinder (nose cone 3 d, cylinder 7 d) with viscous crossflow.
+StripModel cone_cylinder(double CDc) {
+  const double r = 0.5 * d, Ln = 3 * d, L = 10 * d;
+  BodyProfile body({0.0, Ln, L}, {0.0, r, r});
+  AeroCoefficients drag;
+  drag.mach = 2.0, drag.CX0 = 0.3, drag.CDc = CDc;
+  return StripModel(std::move(body), {}, CoefficientTable({drag}), ref(0.6 * L, 0.6 * L));
+}
+
+TEST(StripCrossflow, NormalForceIsAllenAndPerkins) {
+  // CN = 2 sin(a) (slender body, base area = S) + CDc (A_p / S) sin^2(a),
+  // A_p = r Ln + 2 r (L - Ln) the planform area; the crossflow acts at the
+  // planform's centroid: (r Ln * 2 Ln / 3 + 2 r Lc (Ln + Lc / 2)) / A_p.
+  const double CDc = 1.1, r = 0.5 * d, Ln = 3 * d, Lc = 7 * d, x_cg = 6 * d;
+  const StripModel m = cone_cylinder(CDc);
+  const double Ap = r * Ln + 2 * r * Lc;
+  const double x_p = (r * Ln * 2 * Ln / 3 + 2 * r * Lc * (Ln + Lc / 2)) / Ap;
+  for (double alpha : {0.1, 0.3}) {
+    const auto fc = condition(680.0, alpha);
+    const auto L = m.loads(fc);
+    const double qs = fc.qbar * S, sa = std::sin(alpha);
+    const double CN_cross = CDc * Ap / S * sa * sa;
+    EXPECT_NEAR(-L.F_B.z() / qs, 2 * sa + CN_cross, 1e-9) << alpha;
+    // Moment about the centroid: slender-body load at the cone's centroid of
+    // dS/dx (2 Ln / 3 from the nose), crossflow at x_p.
+    const double Cm = (2 * sa * (x_cg - 2 * Ln / 3) + CN_cross * (x_cg - x_p)) / d;
+    EXPECT_NEAR(L.M_B.y() / (qs * d), Cm, 1e-9) << alpha;
+  }
+}
+
+TEST(StripCrossflow, ExportedTableReproducesTheLargeYawLoads) {
+  // CN2, Cm2 fitted at one angle reproduce the strip loads at any other.
+  const StripModel m = cone_cylinder(0.9);
+  const CoefficientModel table(m.coefficient_table({2.0}), m.reference());
+  EXPECT_GT(table.coefficients(2.0).CN2, 0.0);
+  for (double alpha : {0.01, 0.12, 0.35}) {
+    for (double phi : {0.0, 1.1}) {
+      const double V = 680.0;
+      const Eigen::Vector3d v(V * std::cos(alpha), V * std::sin(alpha) * std::sin(phi),
+                              V * std::sin(alpha) * std::cos(phi));
+      const auto fc = FlightCondition::make(v, Eigen::Vector3d::Zero(), 1.225, 340.294);
+      const AeroLoads a = m.loads(fc), b = table.loads(fc);
+      const double qs = fc.qbar * S;
+      EXPECT_LT((a.F_B - b.F_B).norm(), 1e-8 * qs) << alpha << " " << phi;
+      EXPECT_LT((a.M_B - b.M_B).norm(), 1e-8 * qs * d) << alpha << " " << phi;
+    }
+  }
+}
+
+TEST(StripCrossflow, NoCrossflowColumnNoCrossflowStrips) {
+  const StripModel with = cone_cylinder(0.5), without = cone_cylinder(0.0);
+  EXPECT_GT(with.strips().size(), without.strips().size());
+  for (const auto& s : without.strips()) EXPECT_NE(s.kind, Strip::Kind::Crossflow);
+  EXPECT_THROW(cone_cylinder(-1.0), std::invalid_argument);
 }
 
 TEST(CoefficientModel, NoLoadsAtRest) {

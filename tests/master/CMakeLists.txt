@@ -58,3 +58,17 @@ target_compile_definitions(test_master_trim PRIVATE
 if(TARGET flexible_missile_flexible_ssp)
   add_dependencies(test_master_trim flexible_missile_flexible_ssp)
 endif()
+
+# Issue 18: fmi2Discard and fmi2Terminated (FMI 2.0 CS) with a hand-written FMU,
+# packed by the test (fmus/step_limits/: library + modelDescription.xml).
+add_library(StepLimits SHARED fmus/step_limits/step_limits.cpp)
+set_target_properties(StepLimits PROPERTIES PREFIX "" OUTPUT_NAME StepLimits)
+target_include_directories(StepLimits PRIVATE ${PROJECT_SOURCE_DIR}/modeldesc/include)
+target_compile_definitions(StepLimits PRIVATE FF_FMI2_EXPORTING)
+ff_target_warnings(StepLimits)
+ff_add_gtest(test_master_discard SOURCES test_discard.cpp
+  LIBRARIES ff_master_testing LABELS integration TIMEOUT 60)
+add_dependencies(test_master_discard StepLimits flexflight)
+target_compile_definitions(test_master_discard PRIVATE
+  FF_STEP_LIMITS_LIBRARY="$<TARGET_FILE:StepLimits>"
+  FF_STEP_LIMITS_XML="${CMAKE_CURRENT_SOURCE_DIR}/fmus/step_limits/modelDescription.xml")

@@ -83,5 +83,7 @@ TEST(FmuSchema, XmllintCatchesAnInvalidFile) {
   ff::master::TemporaryDirectory dir;
   const auto bad = dir.path() / "modelDescription.xml";
   std::ofstream(bad) << "<fmiModelDescription fmiVersion=\"2.0\"/>";
-  EXPECT_NE(ff::testing::xmllint_errors(bad, ff::testing::fmi2_schema()), "");
+  const std::string errors = ff::testing::xmllint_errors(bad, ff::testing::fmi2_schema());
+  if (IsSkipped()) return;  // no schema in this clone: nothing was validated
+  EXPECT_NE(errors, "");
 }

@@ -22,12 +22,14 @@ double rel(const Eigen::Vector3d& a, const Eigen::Vector3d& ref) {
 
 using test::expect_within;
 
-TEST(FreeFlight, BallisticParabolaWithoutAir) {
+class Ballistic : public testing::TestWithParam<Method> {};
+
+TEST_P(Ballistic, ParabolaWithoutAir) {
   // A spinning, tumbling body: with no force its attitude must not leak into
   // the translation.
   const RigidBodyDynamics dyn(MassProperties(2.5, InertiaParameters{0.1, 1.0, 1.2, 0.0, 0.05, 0.0}),
                               g0);
-  RigidBodyPropagator prop(dyn, IntegratorSettings{Method::Adams, 1e-12, 1e-12});
+  RigidBodyPropagator prop(dyn, IntegratorSettings{GetParam(), 1e-12, 1e-12});
   State s;
   s.r_I = {0.0, 0.0, -1500.0};
   s.v_I = {320.0, 4.0, -180.0};
@@ -46,6 +48,9 @@ TEST(FreeFlight, BallisticParabolaWithoutAir) {
   expect_within("ballistic position, max relative error", worst_r, 1e-10);
   expect_within("ballistic velocity, max relative error", worst_v, 1e-10);
 }
+
+INSTANTIATE_TEST_SUITE_P(ErkAndAdams, Ballistic, testing::Values(Method::Erk, Method::Adams),
+                         [](const auto& p) { return p.param == Method::Erk ? "Erk" : "Adams"; });
 
 TEST(FreeFlight, LinearlyRampingLoadsOverOneStep) {
   // Fixed attitude, rotation about the principal x axis only: the force ramp
@@ -132,9 +137,9 @@ TEST(FreeFlight, SameSpanInOneTenOrThousandSteps) {
     return s;
   };
   const State a = run(1), b = run(10), c = run(1000);
-  // Each restart begins again at order 1 from a small step, so the split runs
-  // accumulate their own local errors: compare at 100 rtol, the attitude
-  // relative to the angle swept.
+  // The split runs end internal steps at every point (and CVODE would begin
+  // again at order 1), so they accumulate their own local errors: compare at
+  // 100 rtol, the attitude relative to the angle swept.
   const double tol = 100 * settings.rtol;
   const double swept = s0.omega_B.norm() * 1.0;
   for (const State* x : {&b, &c}) {

@@ -1,11 +1,14 @@
-// Parameter checks and the CVODE wrapper on problems with known solutions.
+// Parameter checks and the integrators (ARKODE explicit Runge–Kutta, CVODE
+// Adams and BDF) on problems with known solutions.
 #include <flexflight/rigidbody/cvode_integrator.hpp>
+#include <flexflight/rigidbody/erk_integrator.hpp>
 #include <flexflight/rigidbody/mass_properties.hpp>
 #include <flexflight/rigidbody/propagator.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -87,14 +90,19 @@ class Throwing final : public OdeSystem {
 
 class IntegratorMethods : public testing::TestWithParam<Method> {};
 
+const char* method_name(Method m) {
+  return m == Method::Adams ? "Adams" : m == Method::Bdf ? "Bdf" : "Erk";
+}
+
 TEST_P(IntegratorMethods, HarmonicOscillatorMeetsTolerance) {
   IntegratorSettings s;
   s.method = GetParam();
-  // BDF (order <= 5) needs a tighter tolerance than Adams (order <= 12) for
-  // the same global error over 1.6 periods.
-  s.rtol = GetParam() == Method::Adams ? 1e-10 : 1e-12;
+  // BDF (order <= 5) needs a tighter tolerance than Adams (order <= 12) or the
+  // Dormand–Prince Runge–Kutta for the same global error over 1.6 periods.
+  s.rtol = GetParam() == Method::Bdf ? 1e-12 : 1e-10;
   s.atol = s.rtol * 1e-2;
-  CvodeIntegrator integrator(2, s);
+  const auto made = make_integrator(2, s);
+  OdeIntegrator& integrator = *made;
   Oscillator osc;
   std::array<double, 2> y{1.0, 0.0};
   const IntegrationStats stats = integrator.integrate(osc, 0.0, 10.0, y);
@@ -111,7 +119,8 @@ TEST_P(IntegratorMethods, HarmonicOscillatorMeetsTolerance) {
 TEST_P(IntegratorMethods, RethrowsTheRightHandSidesException) {
   IntegratorSettings s;
   s.method = GetParam();
-  CvodeIntegrator integrator(1, s);
+  const auto made = make_integrator(1, s);
+  OdeIntegrator& integrator = *made;
   Throwing sys;
   std::array<double, 1> y{0.0};
   EXPECT_THROW(integrator.integrate(sys, 0.0, 1.0, y), std::invalid_argument);
@@ -121,30 +130,82 @@ TEST_P(IntegratorMethods, RethrowsTheRightHandSidesException) {
   EXPECT_NEAR(y[0], 0.25, 1e-12);
 }
 
-TEST_P(IntegratorMethods, TooFewStepsIsAnErrorWithCvodesMessage) {
+TEST_P(IntegratorMethods, TooFewStepsIsAnErrorWithTheSolversMessage) {
   IntegratorSettings s;
   s.method = GetParam();
   s.max_steps = 5;
-  CvodeIntegrator integrator(2, s);
+  const auto made = make_integrator(2, s);
   Oscillator osc;
   std::array<double, 2> y{1.0, 0.0};
   try {
-    integrator.integrate(osc, 0.0, 100.0, y);
+    made->integrate(osc, 0.0, 100.0, y);
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("CV_TOO_MUCH_WORK"), std::string::npos) << e.what();
+    const char* flag = GetParam() == Method::Erk ? "ARK_TOO_MUCH_WORK" : "CV_TOO_MUCH_WORK";
+    EXPECT_NE(std::string(e.what()).find(flag), std::string::npos) << e.what();
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Both, IntegratorMethods, testing::Values(Method::Adams, Method::Bdf),
-                         [](const auto& p) { return p.param == Method::Adams ? "Adams" : "Bdf"; });
+INSTANTIATE_TEST_SUITE_P(All, IntegratorMethods,
+                         testing::Values(Method::Erk, Method::Adams, Method::Bdf),
+                         [](const auto& p) { return method_name(p.param); });
+
+TEST(ErkIntegrator, SplitSpansGiveTheSameSolutionAsOneLongIntegration) {
+  // 1000 calls over 10 s, each starting with the step the last one proposed:
+  // the same accuracy as one call (a one-step method loses nothing at a
+  // restart), and at most one internal step more per call (the cut last step).
+  IntegratorSettings s;
+  s.rtol = 1e-12;
+  s.atol = 1e-14;
+  ErkIntegrator one(2, s), split(2, s);
+  Oscillator a, b;
+  std::array<double, 2> ya{1.0, 0.0}, yb{1.0, 0.0};
+  const IntegrationStats whole = one.integrate(a, 0.0, 10.0, ya);
+  double next = 0.0;
+  long steps = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const IntegrationStats st = split.integrate(b, 0.01 * k, 0.01 * (k + 1), yb, next);
+    next = st.next_step;
+    steps += st.steps;
+    EXPECT_GT(next, 0.0);
+  }
+  EXPECT_NEAR(ya[0], std::cos(10.0), 1e-9);
+  EXPECT_NEAR(yb[0], std::cos(10.0), 1e-9);
+  EXPECT_NEAR(yb[1], -std::sin(10.0), 1e-9);
+  std::printf("[measured] ERK oscillator 10 s: %ld internal steps in one call, %ld in 1000 calls\n",
+              whole.steps, steps);
+  EXPECT_LE(steps, whole.steps + 1000);
+}
+
+TEST(ErkIntegrator, SameArgumentsSameBits) {
+  IntegratorSettings s;
+  ErkIntegrator erk(2, s);
+  Oscillator osc;
+  std::array<double, 2> y1{1.0, 0.0}, y2{1.0, 0.0}, y3{1.0, 0.0};
+  const double next = erk.integrate(osc, 0.0, 0.3, y1, 0.05).next_step;
+  erk.integrate(osc, 0.0, 2.0, y3);  // something else in between
+  EXPECT_EQ(erk.integrate(osc, 0.0, 0.3, y2, 0.05).next_step, next);
+  EXPECT_EQ(y1, y2);
+}
+
+TEST(Integrators, RefuseTheOthersMethod) {
+  IntegratorSettings s;
+  s.method = Method::Erk;
+  EXPECT_THROW(CvodeIntegrator(2, s), std::invalid_argument);
+  s.method = Method::Adams;
+  EXPECT_THROW(ErkIntegrator(2, s), std::invalid_argument);
+}
 
 TEST(Integrator, RefusesAnEmptyOrBackwardStep) {
-  CvodeIntegrator integrator(2, {});
-  Oscillator osc;
-  std::array<double, 2> y{1.0, 0.0};
-  EXPECT_THROW(integrator.integrate(osc, 1.0, 1.0, y), std::invalid_argument);
-  EXPECT_THROW(integrator.integrate(osc, 1.0, 0.5, y), std::invalid_argument);
+  for (Method m : {Method::Erk, Method::Adams}) {
+    IntegratorSettings s;
+    s.method = m;
+    const auto integrator = make_integrator(2, s);
+    Oscillator osc;
+    std::array<double, 2> y{1.0, 0.0};
+    EXPECT_THROW(integrator->integrate(osc, 1.0, 1.0, y), std::invalid_argument);
+    EXPECT_THROW(integrator->integrate(osc, 1.0, 0.5, y), std::invalid_argument);
+  }
 }
 
 TEST(Propagator, RefusesNonFiniteInputsNamingThem) {

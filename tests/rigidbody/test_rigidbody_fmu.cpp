@@ -125,8 +125,8 @@ TEST(RigidBodyFmu, DefaultExperimentRunsAsShippedAndFallsFreely) {
   const int n = static_cast<int>(std::lround(*de.stop_time / *de.step_size));
   for (int i = 0; i < n; ++i) inst.do_step(i * *de.step_size, *de.step_size);
   const double t = n * *de.step_size;
-  // 1000 restarts of CVODE (order 1 at each), each within atol + rtol |y|
-  // (defaults 1e-12, 1e-10): allow 1000 rtol.
+  // 1000 doSteps, each integration within atol + rtol |y| (defaults 1e-12,
+  // 1e-10; CVODE would restart at order 1 at each): allow 1000 rtol.
   const double err_r = std::abs(inst.get_real("r_I[3]") - 0.5 * g0 * t * t) / (0.5 * g0 * t * t);
   const double err_v = std::abs(inst.get_real("v_I[3]") - g0 * t) / (g0 * t);
   std::printf(
@@ -203,9 +203,9 @@ TEST(RigidBodyFmu, SameSpanInOneTenOrThousandDoSteps) {
     return End{get3(inst, "r_I"), get3(inst, "v_I"), get3(inst, "omega_B"), get_quat(inst)};
   };
   const End a = run(1), b = run(10), c = run(1000);
-  // Default rtol 1e-10. Every doStep restarts CVODE at order 1, so the split
-  // runs gather more local errors: allow 100 rtol, relative to each
-  // quantity's size (the attitude relative to the 300 rad swept).
+  // Default rtol 1e-10. The split runs end internal steps at every
+  // communication point, so they gather other local errors: allow 100 rtol,
+  // relative to each quantity's size (the attitude relative to the 300 rad swept).
   const double swept = 300.0;
   auto diff = [&](const End& x) {
     return std::max({(x.r - a.r).norm() / a.r.norm(), (x.v - a.v).norm() / a.v.norm(),

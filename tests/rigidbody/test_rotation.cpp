@@ -45,12 +45,13 @@ TEST_P(SymmetricTop, MatchesClosedFormPrecessionOver100NutationPeriods) {
     worst_q = std::max(worst_q, test::attitude_error(s.q, ref.attitude(t)));
     worst_norm = std::max(worst_norm, rep.quat_norm_error);
   }
-  // The 1e-8 holds for Adams, the FMU's default. BDF (order <= 5)
-  // at the same tolerances is held to 1e-7 and 1e-11 here.
-  if (GetParam() == Method::Adams) {
-    expect_within("top (Adams): body rates, max relative error", worst_w, 1e-8);
-    expect_within("top (Adams): attitude, max error (rad)", worst_q, 1e-8);
-    expect_within("top (Adams): | |q|-1 | per step", worst_norm, 1e-12);
+  // The 1e-8 holds for explicit Runge–Kutta (the FMU's default) and
+  // Adams. BDF (order <= 5) at the same tolerances is held to 1e-7 and 1e-11 here.
+  if (GetParam() != Method::Bdf) {
+    const std::string m = GetParam() == Method::Erk ? "top (ERK): " : "top (Adams): ";
+    expect_within(m + "body rates, max relative error", worst_w, 1e-8);
+    expect_within(m + "attitude, max error (rad)", worst_q, 1e-8);
+    expect_within(m + "| |q|-1 | per step", worst_norm, 1e-12);
   } else {
     expect_within("top (BDF): body rates, max relative error", worst_w, 1e-8);
     expect_within("top (BDF): attitude, max error (rad)", worst_q, 1e-7);
@@ -58,16 +59,20 @@ TEST_P(SymmetricTop, MatchesClosedFormPrecessionOver100NutationPeriods) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Both, SymmetricTop, testing::Values(Method::Adams, Method::Bdf),
-                         [](const auto& p) { return p.param == Method::Adams ? "Adams" : "Bdf"; });
+INSTANTIATE_TEST_SUITE_P(
+    All, SymmetricTop, testing::Values(Method::Erk, Method::Adams, Method::Bdf), [](const auto& p) {
+      return p.param == Method::Adams ? "Adams" : p.param == Method::Bdf ? "Bdf" : "Erk";
+    });
 
 // Intermediate-axis rotation, principal moments (1, 2, 3) about axes given by
 // `principal` (body axes), so products of inertia appear when it is not I.
-void dzhanibekov(const Eigen::Matrix3d& principal, const char* label) {
+void dzhanibekov(const Eigen::Matrix3d& principal, const std::string& label, Method method) {
   const Eigen::Matrix3d j =
       principal * Eigen::Vector3d(1.0, 2.0, 3.0).asDiagonal() * principal.transpose();
   const RigidBodyDynamics dyn(MassProperties(1.0, j), 0.0);
-  RigidBodyPropagator prop(dyn, tight);
+  IntegratorSettings settings = tight;
+  settings.method = method;
+  RigidBodyPropagator prop(dyn, settings);
   State s;
   s.q = quat_from_euler321({0.5, 0.2, -0.4});
   s.omega_B = principal * Eigen::Vector3d(1e-3, 2.0, 1e-3);
@@ -86,7 +91,7 @@ void dzhanibekov(const Eigen::Matrix3d& principal, const char* label) {
     previous = along_intermediate;
   }
   std::printf("[measured] Dzhanibekov %s: %d sign changes of the intermediate-axis rate in 100 s\n",
-              label, flips);
+              label.c_str(), flips);
   EXPECT_GE(flips, 4) << label;  // e-folding time 0.87 s: the first flip comes after ~7 s
   expect_within(std::string("Dzhanibekov ") + label + ": energy, max relative error", worst_e,
                 1e-9);
@@ -95,14 +100,16 @@ void dzhanibekov(const Eigen::Matrix3d& principal, const char* label) {
 }
 
 TEST(Dzhanibekov, PrincipalAxesConserveEnergyAndMomentumAndFlip) {
-  dzhanibekov(Eigen::Matrix3d::Identity(), "principal");
+  dzhanibekov(Eigen::Matrix3d::Identity(), "principal (ERK)", Method::Erk);
+  dzhanibekov(Eigen::Matrix3d::Identity(), "principal (Adams)", Method::Adams);
 }
 
 TEST(Dzhanibekov, ProductsOfInertiaConserveEnergyAndMomentumAndFlip) {
   const Eigen::Matrix3d principal = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
                                      Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitY()))
                                         .toRotationMatrix();
-  dzhanibekov(principal, "full tensor");
+  dzhanibekov(principal, "full tensor (ERK)", Method::Erk);
+  dzhanibekov(principal, "full tensor (Adams)", Method::Adams);
 }
 
 TEST(Attitude, PitchThroughPlusMinus90Degrees) {

@@ -1,5 +1,7 @@
 #include "fmu_testing.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -42,7 +44,20 @@ std::filesystem::path ssp1_schema(const std::string& file) {
   return std::filesystem::path(env("FF_SHARED_DIR")) / "schemas/ssp1" / file;
 }
 
+namespace {
+// Marks the running test as skipped (it goes on with its other checks).
+void skip_without_schema(const std::filesystem::path& schema) {
+  GTEST_SKIP() << "XML schema validation skipped: " << schema.string()
+               << " is absent (the shared schemas, ../shared/schemas, are not part of a clone of "
+                  "the project alone; set FF_SHARED_DIR at configure time)";
+}
+}  // namespace
+
 std::string xmllint_errors(const std::filesystem::path& file, const std::filesystem::path& schema) {
+  if (!std::filesystem::exists(schema)) {
+    skip_without_schema(schema);
+    return {};
+  }
   const std::string cmd = "'" + env("FF_XMLLINT") + "' --noout --schema '" + schema.string() +
                           "' '" + file.string() + "' 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");

@@ -19,7 +19,9 @@ std::filesystem::path fmi2_schema();
 std::filesystem::path ssp1_schema(const std::string& file);
 
 // Runs `xmllint --noout --schema <schema> <file>`; returns "" when valid,
-// otherwise xmllint's output.
+// otherwise xmllint's output. When the schema file is absent (a clone without
+// ../shared) the running test is marked skipped with that reason and "" is
+// returned, so its other checks still run.
 std::string xmllint_errors(const std::filesystem::path& file, const std::filesystem::path& schema);
 
 // setupExperiment(t0), enter and exit initialization mode.

@@ -1,7 +1,9 @@
 // flexflight-strip-table: evaluates a slender-body strip model (body, fins,
 // drag table) at a list of Mach numbers and writes its linear coefficients
 // (CNa, Cma about the centroid, Cmq, Clp, Cld, centre of pressure, drag) as
-// a coefficient-model table for the Flow FMU's `coefficients` model.
+// a coefficient-model table for the Flow FMU's `coefficients` model, with the
+// yaw-squared terms CN2, Cm2 of the body's viscous crossflow (the drag
+// table's CDc column) for large yaw.
 #include <flexflight/aero/strip_model.hpp>
 
 #include <CLI/CLI.hpp>
@@ -52,7 +54,9 @@ int main(int argc, char** argv) {
         output, {"Written by flexflight-strip-table from the slender-body strip model.",
                  "body " + name(body) + ", fins " + (fins.empty() ? "none" : name(fins)) +
                      ", drag " + name(drag),
-                 refs.str(), "Cmq holds the rate term only (no Cmadot); CNpa = Cmpa = 0."});
+                 refs.str(),
+                 "Cmq holds the rate term only (no Cmadot); CNpa = Cmpa = 0; CN2, Cm2 are the "
+                 "viscous crossflow (CDc of the drag table) fitted exactly at alpha = 0.2 rad."});
     std::cout << "wrote " << output << " (" << machs.size() << " Mach numbers, "
               << model.strips().size() << " strips)\n";
   } catch (const std::exception& e) {

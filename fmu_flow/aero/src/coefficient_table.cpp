@@ -19,10 +19,11 @@ struct Column {
 };
 constexpr Column columns[] = {{"mach", &AeroCoefficients::mach}, {"CX0", &AeroCoefficients::CX0},
                               {"CX2", &AeroCoefficients::CX2},   {"CNa", &AeroCoefficients::CNa},
-                              {"Cma", &AeroCoefficients::Cma},   {"Cmq", &AeroCoefficients::Cmq},
+                              {"Cma", &AeroCoefficients::Cma},   {"CN2", &AeroCoefficients::CN2},
+                              {"Cm2", &AeroCoefficients::Cm2},   {"Cmq", &AeroCoefficients::Cmq},
                               {"Clp", &AeroCoefficients::Clp},   {"Cld", &AeroCoefficients::Cld},
                               {"CNpa", &AeroCoefficients::CNpa}, {"Cmpa", &AeroCoefficients::Cmpa},
-                              {"xcp", &AeroCoefficients::xcp}};
+                              {"xcp", &AeroCoefficients::xcp},   {"CDc", &AeroCoefficients::CDc}};
 
 AeroCoefficients blend(const AeroCoefficients& a, const AeroCoefficients& b, double f) {
   AeroCoefficients c;
@@ -64,7 +65,7 @@ CoefficientTable CoefficientTable::read_csv(const std::filesystem::path& file) {
 }
 
 CoefficientTable CoefficientTable::read_drag_csv(const std::filesystem::path& file) {
-  return read_rows(file, {"mach", "CX0"}, {"mach", "CX0", "CX2"});
+  return read_rows(file, {"mach", "CX0"}, {"mach", "CX0", "CX2", "CDc"});
 }
 
 void CoefficientTable::write_csv(const std::filesystem::path& file,

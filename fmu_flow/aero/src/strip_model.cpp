@@ -39,9 +39,17 @@ StripModel::StripModel(BodyProfile body, std::vector<FinSet> fins, CoefficientTa
   for (const auto& f : fins_) f.check();
   build_body_strips(settings.body_strips);
   build_fin_strips(settings.fin_strips);
+  bool crossflow = false;
+  for (const auto& row : drag_.rows()) {
+    if (!std::isfinite(row.CDc) || row.CDc < 0.0)
+      throw std::invalid_argument("strip model: the drag table's CDc must be >= 0 (Mach " +
+                                  std::to_string(row.mach) + ")");
+    crossflow = crossflow || row.CDc > 0.0;
+  }
+  if (crossflow) build_crossflow_strips(settings.body_strips);
 }
 
-void StripModel::build_body_strips(int n) {
+std::vector<double> StripModel::body_cuts(int n) const {
   std::vector<double> cuts = body_.stations();
   for (int i = 0; i <= n; ++i)
     cuts.push_back(body_.nose() + body_.length() * static_cast<double>(i) / n);
@@ -50,6 +58,30 @@ void StripModel::build_body_strips(int n) {
   cuts.erase(std::unique(cuts.begin(), cuts.end(),
                          [tiny](double a, double b) { return std::abs(a - b) <= tiny; }),
              cuts.end());
+  return cuts;
+}
+
+void StripModel::build_crossflow_strips(int n) {
+  const std::vector<double> cuts = body_cuts(n);
+  const double tiny = 1e-12 * body_.length();
+  for (std::size_t i = 1; i < cuts.size(); ++i) {
+    const double a = cuts[i - 1], b = cuts[i];
+    const double ra = body_.radius(a + tiny), rb = body_.radius(b - tiny);
+    const double planform = (ra + rb) * (b - a);  // 2 r, linear between the cuts
+    if (!(planform > 0.0)) continue;
+    Strip s;
+    s.kind = Strip::Kind::Crossflow;
+    // Centroid of the trapezoid of widths 2 ra, 2 rb.
+    s.station = a + (b - a) * (ra + 2.0 * rb) / (3.0 * (ra + rb));
+    s.position = {ref_.x_cg - s.station, 0.0, 0.0};
+    s.weight = planform;
+    strips_.push_back(s);
+  }
+}
+
+void StripModel::build_body_strips(int n) {
+  const std::vector<double> cuts = body_cuts(n);
+  const double tiny = 1e-12 * body_.length();
   for (std::size_t i = 1; i < cuts.size(); ++i) {
     const double a = cuts[i - 1], b = cuts[i];
     const double mid = 0.5 * (a + b);
@@ -135,6 +167,9 @@ StripLoads StripModel::compute(const FlightCondition& fc, const StripElastic* el
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     if (s.kind == Strip::Kind::Body) {
       f = -qbar * ref_.area * s.weight * Eigen::Vector3d(0.0, c.y(), c.z()) / V;
+    } else if (s.kind == Strip::Kind::Crossflow) {
+      const Eigen::Vector3d cross(0.0, c.y(), c.z());
+      f = -qbar * drag.CDc * s.weight * cross.norm() * cross / (V * V);
     } else {
       const auto j = static_cast<std::size_t>(s.fin_set);
       double delta = fins_[j].cant + extra;
@@ -151,7 +186,10 @@ StripLoads StripModel::compute(const FlightCondition& fc, const StripElastic* el
 }
 
 CoefficientTable StripModel::coefficient_table(const std::vector<double>& machs,
-                                               double speed_of_sound, double density) const {
+                                               double speed_of_sound, double density,
+                                               double alpha_large) const {
+  if (!(alpha_large > 0.0 && alpha_large < 0.5 * std::numbers::pi))
+    throw std::invalid_argument("strip model: alpha_large must be in (0, pi/2)");
   constexpr double eps = 1e-5;
   const double d = ref_.diameter;
   std::vector<AeroCoefficients> rows;
@@ -163,8 +201,10 @@ CoefficientTable StripModel::coefficient_table(const std::vector<double>& machs,
     };
     const Eigen::Vector3d axial(V, 0.0, 0.0), zero = Eigen::Vector3d::Zero();
     const BodyCoefficients c0 = coeffs(axial, zero, 0.0);
-    const BodyCoefficients ca =
-        coeffs(V * Eigen::Vector3d(std::cos(eps), 0.0, std::sin(eps)), zero, 0.0);
+    auto at_alpha = [&](double a) {
+      return coeffs(V * Eigen::Vector3d(std::cos(a), 0.0, std::sin(a)), zero, 0.0);
+    };
+    const BodyCoefficients ca = at_alpha(eps), cl = at_alpha(alpha_large);
     const BodyCoefficients cq = coeffs(axial, {0.0, eps * V / d, 0.0}, 0.0);
     const BodyCoefficients cp = coeffs(axial, {eps * V / d, 0.0, 0.0}, 0.0);
     const BodyCoefficients cd = coeffs(axial, zero, eps);
@@ -173,8 +213,17 @@ CoefficientTable StripModel::coefficient_table(const std::vector<double>& machs,
     row.mach = mach;
     row.CX0 = drag.CX0;
     row.CX2 = drag.CX2;
-    row.CNa = -(ca.force.z() - c0.force.z()) / std::sin(eps);
-    row.Cma = (ca.moment.y() - c0.moment.y()) / std::sin(eps);
+    // Per unit sin(alpha), CN = CNa + CN2 sin(alpha) (and so Cm): the two
+    // angles give both terms exactly.
+    const double s1 = std::sin(eps), s2 = std::sin(alpha_large);
+    const double cn1 = -(ca.force.z() - c0.force.z()) / s1,
+                 cn2 = -(cl.force.z() - c0.force.z()) / s2;
+    const double cm1 = (ca.moment.y() - c0.moment.y()) / s1,
+                 cm2 = (cl.moment.y() - c0.moment.y()) / s2;
+    row.CN2 = (cn2 - cn1) / (s2 - s1);
+    row.Cm2 = (cm2 - cm1) / (s2 - s1);
+    row.CNa = cn1 - row.CN2 * s1;
+    row.Cma = cm1 - row.Cm2 * s1;
     row.Cmq = (cq.moment.y() - c0.moment.y()) / eps;
     row.Clp = (cp.moment.x() - c0.moment.x()) / eps;
     row.Cld = (cd.moment.x() - c0.moment.x()) / eps;

@@ -149,6 +149,18 @@ fmi2Status FmuInstance::do_step(double t, double h, bool no_set_state_prior) {
 }
 void FmuInstance::terminate() { check(api().fmi2Terminate(component_), "fmi2Terminate"); }
 void FmuInstance::reset() { check(api().fmi2Reset(component_), "fmi2Reset"); }
+bool FmuInstance::terminated_status() {
+  fmi2Boolean v = fmi2False;
+  check(api().fmi2GetBooleanStatus(component_, fmi2Terminated, &v),
+        "fmi2GetBooleanStatus(fmi2Terminated)");
+  return v != fmi2False;
+}
+double FmuInstance::last_successful_time() {
+  double v = 0.0;
+  check(api().fmi2GetRealStatus(component_, fmi2LastSuccessfulTime, &v),
+        "fmi2GetRealStatus(fmi2LastSuccessfulTime)");
+  return v;
+}
 
 fmi2ValueReference FmuInstance::vr(const std::string& name) const {
   return fmu_.variable(name).value_reference;

@@ -1,9 +1,11 @@
+#include <flexflight/master/discard_handler.hpp>
 #include <flexflight/master/progress_bar.hpp>
 #include <flexflight/master/simulation.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,7 +58,8 @@ RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRec
     r.outcome = outcome;
     r.message = message;
   };
-  double t = t0;
+  double t = t0, t_recorded = t0;
+  std::unique_ptr<DiscardHandler> discards;
   try {
     InitOptions io;
     io.start_time = t0;
@@ -66,6 +69,9 @@ RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRec
     r.init = initialize(sys, io);
     r.init_seconds = seconds_since(wall0);
     r.notes = coupling.prepare(sys);
+    discards = std::make_unique<DiscardHandler>(sys);
+    if (!discards->can_retry())
+      r.notes.push_back("a discarded step cannot be retried: " + discards->no_retry_reason());
     if (recorder != nullptr) recorder->record(t0);
   } catch (const std::exception& e) {
     fail(RunOutcome::Failed, std::string("initialization failed: ") + e.what());
@@ -79,7 +85,15 @@ RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRec
     }
     const double t_next = k + 1 == n ? t1 : t0 + static_cast<double>(k + 1) * h;
     try {
-      coupling.step(sys, t, t_next - t);
+      if (const auto end = discards->advance(coupling, t, t_next)) {
+        fail(RunOutcome::Terminated, "component '" + end->component +
+                                         "' ended the simulation at t = " + time_text(end->time) +
+                                         " s (fmi2DoStep returned Discard, fmi2Terminated true)");
+        r.terminated_by = end->component;
+        r.end_time = end->time;
+        if (recorder != nullptr && end->time > t_recorded) recorder->record(end->time);
+        break;
+      }
     } catch (const std::exception& e) {
       fail(RunOutcome::Failed, std::string(e.what()) + ", in the step from t = " + time_text(t) +
                                    " s to " + time_text(t_next) + " s");
@@ -89,8 +103,10 @@ RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRec
     r.steps = k + 1;
     r.end_time = t;
     try {
-      if (recorder != nullptr && ((k + 1) % options.record_every == 0 || k + 1 == n))
+      if (recorder != nullptr && ((k + 1) % options.record_every == 0 || k + 1 == n)) {
         recorder->record(t);
+        t_recorded = t;
+      }
     } catch (const std::exception& e) {
       fail(RunOutcome::Failed, std::string("recording at t = ") + time_text(t) + " s: " + e.what());
       break;
@@ -110,9 +126,17 @@ RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRec
       }
     }
   }
-  if (recorder != nullptr) recorder->flush();
+  if (discards) {
+    r.retries = discards->retries();
+    r.smallest_step = discards->smallest_step();
+  }
+  try {
+    if (recorder != nullptr) recorder->flush();
+  } catch (const std::exception& e) {
+    fail(RunOutcome::Failed, std::string("recording: ") + e.what());
+  }
   progress.finish();
-  if (r.outcome == RunOutcome::Completed) {
+  if (r.outcome == RunOutcome::Completed || r.outcome == RunOutcome::Terminated) {
     try {
       for (std::size_t i = 0; i < sys.size(); ++i) sys.component(i).instance().terminate();
     } catch (const std::exception& e) {
@@ -127,9 +151,10 @@ std::string format_summary(const RunResult& r, const CoupledSystem& sys,
                            const CsvRecorder* recorder) {
   std::ostringstream s;
   s << std::setprecision(4);
-  const char* what = r.outcome == RunOutcome::Completed ? "completed"
-                     : r.outcome == RunOutcome::Failed  ? "FAILED"
-                                                        : "interrupted";
+  const char* what = r.outcome == RunOutcome::Completed    ? "completed"
+                     : r.outcome == RunOutcome::Terminated ? "terminated"
+                     : r.outcome == RunOutcome::Failed     ? "FAILED"
+                                                           : "interrupted";
   s << "system '" << sys.name << "' " << what << ": " << r.steps
     << " steps to t = " << std::setprecision(10) << r.end_time << std::setprecision(4) << " s in "
     << r.wall_seconds << " s wall";
@@ -146,6 +171,9 @@ std::string format_summary(const RunResult& r, const CoupledSystem& sys,
   }
   s << "  master (exchange, recording, other calls): " << r.wall_seconds - in_fmus << " s ("
     << (r.wall_seconds > 0 ? 100.0 * (r.wall_seconds - in_fmus) / r.wall_seconds : 0.0) << "%)\n";
+  if (r.retries > 0)
+    s << "  discarded steps retried: " << r.retries << " (smallest sub-step "
+      << std::setprecision(6) << r.smallest_step << std::setprecision(4) << " s)\n";
   if (recorder != nullptr)
     s << "  results: " << recorder->rows() << " rows x " << recorder->columns().size()
       << " variables in " << recorder->file().string() << "\n";

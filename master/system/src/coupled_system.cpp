@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -55,7 +56,12 @@ void CoupledSystem::do_step(Component& c, double t, double h) {
   const auto t0 = std::chrono::steady_clock::now();
   const fmi2Status st = c.instance().api().fmi2DoStep(c.instance().component(), t, h, fmi2True);
   c.step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  c.instance().check(st, "fmi2DoStep", false);
+  if (c.instance().check(st, "fmi2DoStep", true) == fmi2Discard) {
+    std::ostringstream msg;
+    msg << std::setprecision(10) << "fmi2DoStep of '" << c.name() << "' returned Discard (t = " << t
+        << " s, step " << h << " s)";
+    throw StepDiscarded(msg.str(), c.name());
+  }
   ++c.steps;
   c.previous_step = h;
   c.time = t + h;

@@ -1,4 +1,5 @@
-// A small RAII wrapper of SUNDIALS 6.4 CVODE for a serial ODE y' = f(t, y).
+// A small RAII wrapper of SUNDIALS 6.4 CVODE for a serial ODE y' = f(t, y)
+// (settings.method Adams or Bdf; Erk is refused).
 //
 // Every call of integrate() restarts the method from the given initial value
 // (CVodeReInit): nothing of an earlier call is kept, so an integration
@@ -8,6 +9,8 @@
 // Jacobian is available for comparison.
 #pragma once
 
+#include <flexflight/rigidbody/ode_integrator.hpp>
+
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -15,47 +18,21 @@
 
 namespace ff::rb {
 
-enum class Method { Adams, Bdf };
-
-struct IntegratorSettings {
-  Method method = Method::Adams;
-  double rtol = 1e-10;
-  double atol = 1e-12;
-  long max_steps = 1'000'000;  // per integrate() call
-  double max_step = 0.0;       // 0: no limit
-
-  // Throws std::invalid_argument naming rtol, atol, max_steps or max_step.
-  void validate() const;
-};
-
-// The right-hand side. It may throw; the exception is rethrown by integrate().
-class OdeSystem {
- public:
-  virtual ~OdeSystem() = default;
-  virtual void rhs(double t, std::span<const double> y, std::span<double> ydot) = 0;
-};
-
-struct IntegrationStats {
-  long steps = 0;
-  long rhs_evaluations = 0;  // including those of BDF's difference-quotient Jacobian
-  long nonlinear_failures = 0;
-  long error_test_failures = 0;
-};
-
-class CvodeIntegrator {
+class CvodeIntegrator final : public OdeIntegrator {
  public:
   CvodeIntegrator(std::size_t size, const IntegratorSettings& settings);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  std::size_t size() const { return size_; }
-  const IntegratorSettings& settings() const { return settings_; }
+  std::size_t size() const override { return size_; }
+  const IntegratorSettings& settings() const override { return settings_; }
 
-  // Advances y (size() values) from t0 to exactly t1 > t0, starting afresh.
-  // Throws std::runtime_error with CVODE's message when it fails, or the
-  // right-hand side's own exception.
-  IntegrationStats integrate(OdeSystem& system, double t0, double t1, std::span<double> y);
+  // Advances y (size() values) from t0 to exactly t1 > t0, restarting CVODE
+  // (CVodeReInit, order 1); `first_step` is not used.
+  using OdeIntegrator::integrate;
+  IntegrationStats integrate(OdeSystem& system, double t0, double t1, std::span<double> y,
+                             double first_step) override;
 
  private:
   struct Impl;  // SUNDIALS objects and callback data, owned

@@ -1,10 +1,10 @@
 // The coefficient model: forces and moments from a CoefficientTable in the
 // aeroballistic (total angle of attack) formulation of an axisymmetric body,
 // which holds for any attitude and roll rate because it never resolves the
-// roll angle. With (u, v, w) = v_B, V = |v_B|, P = p d / V:
+// roll angle. With (u, v, w) = v_B, V = |v_B|, P = p d / V, sin alpha_t = |(v, w)| / V:
 //   F_x = -qbar S (CX0 + CX2 sin^2 alpha_t)
-//   (F_y, F_z) = -qbar S CNa (v, w) / V + qbar S P CNpa (w, -v) / V
-//   M_ref = qbar S d [Cma (0, w, -v) / V + P Cmpa (0, v, w) / V]      (about x_ref)
+//   (F_y, F_z) = -qbar S (CNa + CN2 sin alpha_t) (v, w) / V + qbar S P CNpa (w, -v) / V
+//   M_ref = qbar S d [(Cma + Cm2 sin alpha_t) (0, w, -v) / V + P Cmpa (0, v, w) / V]  (x_ref)
 //   M_cg  = M_ref + (x_cg - x_ref) e_x x F                              (transfer)
 //         + qbar S d [ (Cld delta + Clp P) e_x + Cmq (d / V) (0, q, r) ]
 // Cmq (= Cmq + Cmadot) and Clp act about the centroid.

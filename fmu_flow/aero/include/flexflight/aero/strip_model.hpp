@@ -6,6 +6,11 @@
 //   fin strip (spanwise):   f = -qbar K cn(M) dA (c_n / V - delta) e_n
 //                           (panel slope of fin_theory.hpp, interference K, e_n the
 //                            panel normal, delta = cant + deflection)
+//   crossflow strip [x_a, x_b] (only when the drag table has CDc > 0):
+//                           f = -qbar CDc(M) A_p |c| c / V^2
+//                           (viscous crossflow, Allen & Perkins: A_p the strip's
+//                            planform area, CDc = eta c_dc; the nonlinear normal
+//                            force of large yaw)
 // The local cross-flow at a strip whose point is r (body axes, from the
 // centroid) includes the rotation rates and the elastic state of its station:
 //   c = v_B + omega_B x r + u_dot_el - theta_el x v_B      (components normal to the axis)
@@ -28,12 +33,12 @@
 namespace ff::aero {
 
 struct Strip {
-  enum class Kind { Body, Fin };
+  enum class Kind { Body, Fin, Crossflow };
   Kind kind = Kind::Body;
   double station = 0.0;  // from the nose [m] (body: the strip's centre of dS/dx)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // body axes, from the centroid [m]
-  double weight = 0.0;                                 // body: n_b; fin: panel area dA [m2]
-  int fin_set = -1;  // fin strips: index of the set, fin index in it, spanwise fraction
+  double weight = 0.0;  // body: n_b; fin: panel area dA [m2]; crossflow: planform area [m2]
+  int fin_set = -1;     // fin strips: index of the set, fin index in it, spanwise fraction
   int fin = -1;
   double eta = 0.0;
   double chord = 0.0;         // fin strips: local chord [m]
@@ -75,14 +80,21 @@ class StripModel {
 
   // The linear coefficients at each Mach number (small-perturbation
   // derivatives of the strip loads), as a coefficient-model table with the
-  // moment reference at the centroid: CNa, Cma, Cmq (rate terms only: no
-  // Cmadot), Clp, Cld (per radian of deflection of every fin of every set),
-  // xcp in calibers from the nose, and CX0, CX2 from the drag table.
+  // moment reference at the centroid: CNa, Cma, CN2, Cm2 (from the loads at
+  // alpha = 1e-5 and `alpha_large`: per unit sin(alpha) the normal force is
+  // CNa + CN2 sin(alpha) exactly, the crossflow being the model's only
+  // nonlinearity in yaw),
+  // Cmq (rate terms only: no Cmadot), Clp, Cld (per radian of deflection of
+  // every fin of every set), xcp in calibers from the nose, and CX0, CX2 from
+  // the drag table.
   CoefficientTable coefficient_table(const std::vector<double>& machs,
-                                     double speed_of_sound = 340.294, double density = 1.225) const;
+                                     double speed_of_sound = 340.294, double density = 1.225,
+                                     double alpha_large = 0.2) const;
 
  private:
+  std::vector<double> body_cuts(int n) const;  // strip boundaries along the body
   void build_body_strips(int n);
+  void build_crossflow_strips(int n);
   void build_fin_strips(int n);
   // `extra`: a deflection added to every fin of every set (for Cld).
   StripLoads compute(const FlightCondition& fc, const StripElastic* elastic,

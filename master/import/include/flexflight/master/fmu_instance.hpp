@@ -59,6 +59,11 @@ class FmuInstance {
   fmi2Status do_step(double t, double h, bool no_set_state_prior = false);
   void terminate();
   void reset();
+  // After fmi2Discard from fmi2DoStep (FMI 2.0 CS): whether the FMU wants the
+  // simulation to end (fmi2GetBooleanStatus(fmi2Terminated)), and the time it
+  // reached (fmi2GetRealStatus(fmi2LastSuccessfulTime)).
+  bool terminated_status();
+  double last_successful_time();
 
   fmi2ValueReference vr(const std::string& name) const;
   double get_real(fmi2ValueReference vr);

@@ -1,6 +1,7 @@
 // The run of a coupled system: initialization, fixed communication steps by a
-// coupling algorithm, recording, and what happened (completed, failed with
-// the instance, call and time, or interrupted), with timings.
+// coupling algorithm, recording, and what happened (completed, ended by an
+// FMU's termination request, failed with the instance, call and time, or
+// interrupted), with timings. Discarded steps: discard_handler.hpp.
 #pragma once
 
 #include <flexflight/master/coupling.hpp>
@@ -24,7 +25,9 @@ struct RunOptions {
   bool progress = false;                         // draw a progress bar on stderr
 };
 
-enum class RunOutcome { Completed, Failed, Interrupted };
+// Terminated: an FMU returned fmi2Discard with fmi2Terminated true; the run
+// ended normally at its fmi2LastSuccessfulTime (end_time).
+enum class RunOutcome { Completed, Failed, Interrupted, Terminated };
 
 struct RunResult {
   RunOutcome outcome = RunOutcome::Completed;
@@ -35,6 +38,9 @@ struct RunResult {
   double init_seconds = 0.0;
   InitReport init;
   std::vector<std::string> notes;  // from the coupling algorithm's prepare()
+  std::string terminated_by;       // Terminated: the component
+  long retries = 0;                // discarded (sub-)steps taken again
+  double smallest_step = 0.0;      // smallest sub-step of a retry (0: none)
 };
 
 // Throws std::invalid_argument for bad times/steps (before anything runs);

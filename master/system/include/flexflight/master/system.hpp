@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -18,6 +19,18 @@ namespace ff::master {
 class NonFiniteOutput : public FmuCallError {
  public:
   using FmuCallError::FmuCallError;
+};
+
+// fmi2DoStep returned fmi2Discard: the step was not completed (FMI 2.0 CS).
+// The run asks the component whether it terminated, else may retry.
+class StepDiscarded : public FmuCallError {
+ public:
+  StepDiscarded(const std::string& what, std::string component)
+      : FmuCallError(what, fmi2Discard), component_(std::move(component)) {}
+  const std::string& component() const { return component_; }
+
+ private:
+  std::string component_;
 };
 
 // A Real connection: dst.in[dst_slot] = factor * src.out[src_slot] + offset
@@ -100,7 +113,7 @@ class CoupledSystem {
   // Index of the component of that name; std::out_of_range naming it when absent.
   std::size_t index(const std::string& name) const;
 
-  // fmi2DoStep, timed; fmi2Discard (and worse) throws FmuCallError.
+  // fmi2DoStep, timed; fmi2Discard throws StepDiscarded, worse FmuCallError.
   void do_step(Component& c, double t, double h);
   // Reads every output slot at the component's time; NonFiniteOutput on NaN/inf.
   void read_outputs(Component& c);
