@@ -7,11 +7,15 @@ add_library(ff_rigidbody STATIC
   src/ode_integrator.cpp
   src/cvode_integrator.cpp
   src/erk_integrator.cpp
+  src/dopri_integrator.cpp
   src/propagator.cpp)
 target_include_directories(ff_rigidbody PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ff_rigidbody
   PUBLIC Eigen3::Eigen
   PRIVATE ff_sundials_cvode)
+# Boost.Odeint (header-only, Debian libboost-dev): the default Dormand–Prince.
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(ff_rigidbody PRIVATE Boost::headers)
 # ARKODE (explicit Runge–Kutta), static like CVODE where SUNDIALS ships both.
 if(TARGET SUNDIALS::arkode_static AND TARGET SUNDIALS::cvode_static)
   target_link_libraries(ff_rigidbody PRIVATE SUNDIALS::arkode_static)

@@ -21,7 +21,7 @@ jobs="${FF_JOBS:-$(nproc)}"
 packages=(
   build-essential cmake pkg-config zip unzip
   libeigen3-dev libsundials-dev coinor-libipopt-dev libpugixml-dev libzip-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils gmsh python3-matplotlib
+  libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils gmsh python3-matplotlib libboost-dev
 )
 
 # Only the CFD benchmark needs these (it runs OpenFOAM's rhoCentralFoam).

@@ -1,5 +1,5 @@
 # One doStep of 1e-5 s of a body rolling at 2500 rad/s (the ARL projectile's
-# roll rate), explicit Runge–Kutta vs Adams vs BDF: in the library, and
+# roll rate), Runge–Kutta (Odeint, ARKODE) vs Adams vs BDF: in the library, and
 # through the FMU's C API.
 add_executable(bench_rigidbody bench_dostep.cpp)
 target_link_libraries(bench_rigidbody PRIVATE ff_rigidbody benchmark::benchmark)

@@ -42,6 +42,7 @@ void BM_LibraryDoStep(benchmark::State& bench, Method method) {
   bench.counters["rhs_evals"] =
       benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kAvgIterations);
 }
+BENCHMARK_CAPTURE(BM_LibraryDoStep, Dopri5, Method::Dopri5);
 BENCHMARK_CAPTURE(BM_LibraryDoStep, Erk, Method::Erk);
 BENCHMARK_CAPTURE(BM_LibraryDoStep, Adams, Method::Adams);
 BENCHMARK_CAPTURE(BM_LibraryDoStep, Bdf, Method::Bdf);

@@ -43,6 +43,7 @@ void BM_FmuDoStep(benchmark::State& bench, int method) {
     t += h;
   }
 }
+BENCHMARK_CAPTURE(BM_FmuDoStep, Dopri5, 4);
 BENCHMARK_CAPTURE(BM_FmuDoStep, Erk, 3);
 BENCHMARK_CAPTURE(BM_FmuDoStep, Adams, 1);
 BENCHMARK_CAPTURE(BM_FmuDoStep, Bdf, 2);

@@ -34,7 +34,8 @@ RigidBodyModel::RigidBodyModel(const fmi::ModelContext& context) : Model(context
        std::nullopt,
        {{"adams", Adams, "CVODE Adams-Moulton with fixed-point iteration"},
         {"bdf", Bdf, "CVODE BDF with Newton iteration and a dense difference-quotient Jacobian"},
-        {"erk", Erk, "ARKODE explicit Runge-Kutta, Dormand-Prince 7-4-5 (one-step; default)"}}});
+        {"erk", Erk, "SUNDIALS ARKODE explicit Runge-Kutta, Dormand-Prince 7-4-5 (one-step)"},
+        {"dopri5", Dopri5, "Boost.Odeint Dormand-Prince 5(4), controlled (one-step; default)"}}});
   register_parameters();
   register_inputs_and_outputs();
   vr_F_B_ = three(t.value_references("F_B"));
@@ -144,7 +145,7 @@ void RigidBodyModel::register_inputs_and_outputs() {
       .display_unit("deg")
       .depends_on({"v_I0", "euler0"});
   t.real("erk_step", erk_step_,
-         "explicit Runge-Kutta: first internal step of the next doStep (0: estimated)")
+         "Runge-Kutta (dopri5, erk): first internal step of the next doStep (0: none yet)")
       .local()
       .unit("s");
 }
@@ -154,8 +155,8 @@ fmi::ModelInfo RigidBodyModel::info() const {
   i.model_name = "RigidBody";
   i.model_identifier = "RigidBody";
   i.description =
-      "6-DOF rigid-body flight dynamics over a flat earth (quaternion attitude, SUNDIALS ARKODE "
-      "explicit Runge-Kutta or CVODE)";
+      "6-DOF rigid-body flight dynamics over a flat earth (quaternion attitude; Dormand-Prince "
+      "Runge-Kutta of Boost.Odeint or SUNDIALS ARKODE, or SUNDIALS CVODE)";
   i.version = "1.0";
   i.capabilities.can_handle_variable_communication_step_size = true;
   i.capabilities.can_interpolate_inputs = true;
@@ -167,11 +168,23 @@ fmi::ModelInfo RigidBodyModel::info() const {
 
 void RigidBodyModel::configure() {
   IntegratorSettings s;
-  if (method_ != Adams && method_ != Bdf && method_ != Erk) {
-    throw std::invalid_argument("method must be 1 (adams), 2 (bdf) or 3 (erk), got " +
-                                std::to_string(method_));
+  switch (method_) {
+    case Adams:
+      s.method = Method::Adams;
+      break;
+    case Bdf:
+      s.method = Method::Bdf;
+      break;
+    case Erk:
+      s.method = Method::Erk;
+      break;
+    case Dopri5:
+      s.method = Method::Dopri5;
+      break;
+    default:
+      throw std::invalid_argument("method must be 1 (adams), 2 (bdf), 3 (erk) or 4 (dopri5), got " +
+                                  std::to_string(method_));
   }
-  s.method = method_ == Bdf ? Method::Bdf : method_ == Adams ? Method::Adams : Method::Erk;
   s.rtol = rtol_;
   s.atol = atol_;
   s.max_step = max_step_;

@@ -1,7 +1,7 @@
 // The RigidBody FMU's model: the 6-DOF library behind the shared variable
 // names of DESIGN.md. All state lives in registered variables (r_I, v_I,
-// quat, omega_B, and erk_step, the explicit Runge–Kutta's next internal
-// step), and the integrator starts afresh at every doStep, so the export
+// quat, omega_B, and erk_step, the Runge–Kutta's next internal step), and
+// the integrator starts afresh at every doStep, so the export
 // layer's FMU state alone reproduces a run bit for bit.
 #pragma once
 
@@ -25,7 +25,7 @@ class RigidBodyModel final : public fmi::Model {
   void save_state(md::ByteWriter& out) const override;
   void restore_state(md::ByteReader& in) override;
 
-  enum MethodChoice { Adams = 1, Bdf = 2, Erk = 3 };
+  enum MethodChoice { Adams = 1, Bdf = 2, Erk = 3, Dopri5 = 4 };
 
  private:
   void register_parameters();
@@ -44,14 +44,14 @@ class RigidBodyModel final : public fmi::Model {
   double g_ = 9.80665;
   Vec3 r_I0_{}, v_I0_{}, euler0_{}, omega_B0_{};
   double rtol_ = 1e-10, atol_ = 1e-12, max_step_ = 0.0;
-  int method_ = Erk;
+  int method_ = Dopri5;
   int max_steps_ = 1'000'000;
   // Inputs
   Vec3 F_B_{}, M_B_{};
   // State (outputs)
   Vec3 r_I_{}, v_I_{}, omega_B_{};
   std::array<double, 4> quat_{1.0, 0.0, 0.0, 0.0};
-  double erk_step_ = 0.0;  // first internal step of the next doStep (erk; 0: estimated) [s]
+  double erk_step_ = 0.0;  // first internal step of the next doStep (Runge–Kutta; 0: none) [s]
   // Derived outputs
   Vec3 v_B_{}, euler_{}, a_B_{}, omegadot_B_{};
   double alpha_ = 0.0, beta_ = 0.0, alpha_total_ = 0.0;

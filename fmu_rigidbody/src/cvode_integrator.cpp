@@ -71,7 +71,7 @@ struct CvodeIntegrator::Impl {
 CvodeIntegrator::CvodeIntegrator(std::size_t size, const IntegratorSettings& settings)
     : size_(size), settings_(settings), impl_(std::make_unique<Impl>()) {
   settings_.validate();
-  if (settings_.method == Method::Erk)
+  if (settings_.method != Method::Adams && settings_.method != Method::Bdf)
     throw std::invalid_argument("CvodeIntegrator: the method must be adams or bdf");
   if (size == 0) throw std::invalid_argument("CvodeIntegrator: the system has no state");
   impl_->context = sundials::make_context();

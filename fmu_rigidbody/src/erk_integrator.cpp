@@ -68,6 +68,9 @@ ErkIntegrator::ErkIntegrator(std::size_t size, const IntegratorSettings& setting
   check(ERKStepSetErrHandlerFn(mem, &Impl::error_handler, impl_.get()), "ERKStepSetErrHandlerFn");
   check(ERKStepSetUserData(mem, impl_.get()), "ERKStepSetUserData");
   check(ERKStepSetTableNum(mem, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+  // Every call ends at its stop time, so the dense output is never asked for:
+  // the cheapest interpolant (degree 1) keeps its upkeep small.
+  check(ERKStepSetInterpolantDegree(mem, 1), "ERKStepSetInterpolantDegree");
   check(ERKStepSStolerances(mem, settings_.rtol, settings_.atol), "ERKStepSStolerances");
   check(ERKStepSetMaxNumSteps(mem, settings_.max_steps), "ERKStepSetMaxNumSteps");
   if (settings_.max_step > 0.0)

@@ -1,4 +1,5 @@
 #include <flexflight/rigidbody/cvode_integrator.hpp>
+#include <flexflight/rigidbody/dopri_integrator.hpp>
 #include <flexflight/rigidbody/erk_integrator.hpp>
 #include <flexflight/rigidbody/ode_integrator.hpp>
 
@@ -8,14 +9,29 @@
 
 namespace ff::rb {
 
+const char* method_name(Method method) {
+  switch (method) {
+    case Method::Adams:
+      return "adams";
+    case Method::Bdf:
+      return "bdf";
+    case Method::Erk:
+      return "erk";
+    case Method::Dopri5:
+      return "dopri5";
+  }
+  return "?";
+}
+
 void IntegratorSettings::validate() const {
   auto fail = [](const char* name, double value, const char* rule) {
     std::ostringstream msg;
     msg << name << " must be " << rule << ", got " << value;
     throw std::invalid_argument(msg.str());
   };
-  if (method != Method::Adams && method != Method::Bdf && method != Method::Erk)
-    fail("method", static_cast<double>(method), "erk, adams or bdf");
+  if (method != Method::Adams && method != Method::Bdf && method != Method::Erk &&
+      method != Method::Dopri5)
+    fail("method", static_cast<double>(method), "dopri5, erk, adams or bdf");
   if (!std::isfinite(rtol) || rtol <= 0.0 || rtol >= 1.0) fail("rtol", rtol, "in (0, 1)");
   if (!std::isfinite(atol) || atol <= 0.0) fail("atol", atol, "finite and > 0");
   if (max_steps <= 0) fail("max_steps", static_cast<double>(max_steps), "> 0");
@@ -25,6 +41,7 @@ void IntegratorSettings::validate() const {
 std::unique_ptr<OdeIntegrator> make_integrator(std::size_t size,
                                                const IntegratorSettings& settings) {
   settings.validate();
+  if (settings.method == Method::Dopri5) return std::make_unique<DopriIntegrator>(size, settings);
   if (settings.method == Method::Erk) return std::make_unique<ErkIntegrator>(size, settings);
   return std::make_unique<CvodeIntegrator>(size, settings);
 }

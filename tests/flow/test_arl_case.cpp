@@ -88,6 +88,12 @@ const ArlRun& small_yaw_run() {
   return r;
 }
 
+// The same flight with the rigid body's tolerances 1000 times tighter.
+const ArlRun& tight_run() {
+  static const ArlRun r = fly("arl_finner_tight", "--set body.rtol=1e-13 --set body.atol=1e-15");
+  return r;
+}
+
 // Tab. 1 as the paper prints it (x downrange, y left, z up).
 struct Table1 {
   Eigen::Vector3d r{4.593, -0.200, -0.159};         // C.G. position [m]
@@ -124,6 +130,35 @@ TEST(ArlCase, RunsInUnderFiveSeconds) {
   EXPECT_LT(run().wall, 5.0);
   const double range = run().at("body.r_I[1]", run().rows() - 1) - run().at("body.r_I[1]", 0);
   EXPECT_NEAR(range, 100.0, 5.0);  // the paper's ~100 m
+}
+
+TEST(ArlCase, DefaultTolerancesMatchATightReferenceRunToOnePartInAMillion) {
+  // Range, spin and yaw at the end, and the largest total yaw, of the shipped
+  // run (rtol 1e-10) against rtol 1e-13: within 1e-6 relative (the yaw angle
+  // relative to its largest magnitude over the flight).
+  const ArlRun &a = run(), &b = tight_run();
+  ASSERT_EQ(a.rows(), b.rows());
+  const std::size_t n = a.rows() - 1;
+  auto rel = [](double x, double ref) { return std::abs(x - ref) / std::abs(ref); };
+  const double range_a = a.at("body.r_I[1]", n) - a.at("body.r_I[1]", 0);
+  const double range_b = b.at("body.r_I[1]", n) - b.at("body.r_I[1]", 0);
+  double psi_max = 0.0, yaw_a = 0.0, yaw_b = 0.0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    psi_max = std::max(psi_max, std::abs(b.at("body.euler[1]", i)));
+    yaw_a = std::max(yaw_a, a.at("body.alpha_total", i));
+    yaw_b = std::max(yaw_b, b.at("body.alpha_total", i));
+  }
+  const double d_range = rel(range_a, range_b);
+  const double d_spin = rel(a.at("body.omega_B[1]", n), b.at("body.omega_B[1]", n));
+  const double d_psi = std::abs(a.at("body.euler[1]", n) - b.at("body.euler[1]", n)) / psi_max;
+  const double d_yaw = rel(yaw_a, yaw_b);
+  std::printf(
+      "  against rtol 1e-13: range %.2e, spin %.2e, yaw angle %.2e, largest total yaw %.2e\n",
+      d_range, d_spin, d_psi, d_yaw);
+  EXPECT_LT(d_range, 1e-6);
+  EXPECT_LT(d_spin, 1e-6);
+  EXPECT_LT(d_psi, 1e-6);
+  EXPECT_LT(d_yaw, 1e-6);
 }
 
 TEST(ArlCase, TableOneConvertsIntoOurFramesAndBack) {

@@ -49,8 +49,9 @@ TEST_P(Ballistic, ParabolaWithoutAir) {
   expect_within("ballistic velocity, max relative error", worst_v, 1e-10);
 }
 
-INSTANTIATE_TEST_SUITE_P(ErkAndAdams, Ballistic, testing::Values(Method::Erk, Method::Adams),
-                         [](const auto& p) { return p.param == Method::Erk ? "Erk" : "Adams"; });
+INSTANTIATE_TEST_SUITE_P(OneStepAndAdams, Ballistic,
+                         testing::Values(Method::Dopri5, Method::Erk, Method::Adams),
+                         [](const auto& p) { return std::string(method_name(p.param)); });
 
 TEST(FreeFlight, LinearlyRampingLoadsOverOneStep) {
   // Fixed attitude, rotation about the principal x axis only: the force ramp

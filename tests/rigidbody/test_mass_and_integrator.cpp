@@ -1,6 +1,7 @@
-// Parameter checks and the integrators (ARKODE explicit Runge–Kutta, CVODE
-// Adams and BDF) on problems with known solutions.
+// Parameter checks and the integrators (Odeint and ARKODE Dormand–Prince,
+// CVODE Adams and BDF) on problems with known solutions.
 #include <flexflight/rigidbody/cvode_integrator.hpp>
+#include <flexflight/rigidbody/dopri_integrator.hpp>
 #include <flexflight/rigidbody/erk_integrator.hpp>
 #include <flexflight/rigidbody/mass_properties.hpp>
 #include <flexflight/rigidbody/propagator.hpp>
@@ -90,10 +91,6 @@ class Throwing final : public OdeSystem {
 
 class IntegratorMethods : public testing::TestWithParam<Method> {};
 
-const char* method_name(Method m) {
-  return m == Method::Adams ? "Adams" : m == Method::Bdf ? "Bdf" : "Erk";
-}
-
 TEST_P(IntegratorMethods, HarmonicOscillatorMeetsTolerance) {
   IntegratorSettings s;
   s.method = GetParam();
@@ -141,23 +138,29 @@ TEST_P(IntegratorMethods, TooFewStepsIsAnErrorWithTheSolversMessage) {
     made->integrate(osc, 0.0, 100.0, y);
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    const char* flag = GetParam() == Method::Erk ? "ARK_TOO_MUCH_WORK" : "CV_TOO_MUCH_WORK";
+    const char* flag = GetParam() == Method::Erk      ? "ARK_TOO_MUCH_WORK"
+                       : GetParam() == Method::Dopri5 ? "too much work"
+                                                      : "CV_TOO_MUCH_WORK";
     EXPECT_NE(std::string(e.what()).find(flag), std::string::npos) << e.what();
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(All, IntegratorMethods,
-                         testing::Values(Method::Erk, Method::Adams, Method::Bdf),
-                         [](const auto& p) { return method_name(p.param); });
+                         testing::Values(Method::Dopri5, Method::Erk, Method::Adams, Method::Bdf),
+                         [](const auto& p) { return std::string(method_name(p.param)); });
 
-TEST(ErkIntegrator, SplitSpansGiveTheSameSolutionAsOneLongIntegration) {
+class OneStep : public testing::TestWithParam<Method> {};
+
+TEST_P(OneStep, SplitSpansGiveTheSameSolutionAsOneLongIntegration) {
   // 1000 calls over 10 s, each starting with the step the last one proposed:
   // the same accuracy as one call (a one-step method loses nothing at a
   // restart), and at most one internal step more per call (the cut last step).
   IntegratorSettings s;
+  s.method = GetParam();
   s.rtol = 1e-12;
   s.atol = 1e-14;
-  ErkIntegrator one(2, s), split(2, s);
+  const auto one_made = make_integrator(2, s), split_made = make_integrator(2, s);
+  OdeIntegrator &one = *one_made, &split = *split_made;
   Oscillator a, b;
   std::array<double, 2> ya{1.0, 0.0}, yb{1.0, 0.0};
   const IntegrationStats whole = one.integrate(a, 0.0, 10.0, ya);
@@ -172,14 +175,16 @@ TEST(ErkIntegrator, SplitSpansGiveTheSameSolutionAsOneLongIntegration) {
   EXPECT_NEAR(ya[0], std::cos(10.0), 1e-9);
   EXPECT_NEAR(yb[0], std::cos(10.0), 1e-9);
   EXPECT_NEAR(yb[1], -std::sin(10.0), 1e-9);
-  std::printf("[measured] ERK oscillator 10 s: %ld internal steps in one call, %ld in 1000 calls\n",
-              whole.steps, steps);
+  std::printf("[measured] %s oscillator 10 s: %ld internal steps in one call, %ld in 1000 calls\n",
+              method_name(GetParam()), whole.steps, steps);
   EXPECT_LE(steps, whole.steps + 1000);
 }
 
-TEST(ErkIntegrator, SameArgumentsSameBits) {
+TEST_P(OneStep, SameArgumentsSameBits) {
   IntegratorSettings s;
-  ErkIntegrator erk(2, s);
+  s.method = GetParam();
+  const auto made = make_integrator(2, s);
+  OdeIntegrator& erk = *made;
   Oscillator osc;
   std::array<double, 2> y1{1.0, 0.0}, y2{1.0, 0.0}, y3{1.0, 0.0};
   const double next = erk.integrate(osc, 0.0, 0.3, y1, 0.05).next_step;
@@ -188,16 +193,20 @@ TEST(ErkIntegrator, SameArgumentsSameBits) {
   EXPECT_EQ(y1, y2);
 }
 
+INSTANTIATE_TEST_SUITE_P(DopriAndErk, OneStep, testing::Values(Method::Dopri5, Method::Erk),
+                         [](const auto& p) { return std::string(method_name(p.param)); });
+
 TEST(Integrators, RefuseTheOthersMethod) {
   IntegratorSettings s;
   s.method = Method::Erk;
   EXPECT_THROW(CvodeIntegrator(2, s), std::invalid_argument);
   s.method = Method::Adams;
   EXPECT_THROW(ErkIntegrator(2, s), std::invalid_argument);
+  EXPECT_THROW(DopriIntegrator(2, s), std::invalid_argument);
 }
 
 TEST(Integrator, RefusesAnEmptyOrBackwardStep) {
-  for (Method m : {Method::Erk, Method::Adams}) {
+  for (Method m : {Method::Dopri5, Method::Erk, Method::Adams}) {
     IntegratorSettings s;
     s.method = m;
     const auto integrator = make_integrator(2, s);

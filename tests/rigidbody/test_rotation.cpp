@@ -48,7 +48,7 @@ TEST_P(SymmetricTop, MatchesClosedFormPrecessionOver100NutationPeriods) {
   // The 1e-8 holds for explicit Runge–Kutta (the FMU's default) and
   // Adams. BDF (order <= 5) at the same tolerances is held to 1e-7 and 1e-11 here.
   if (GetParam() != Method::Bdf) {
-    const std::string m = GetParam() == Method::Erk ? "top (ERK): " : "top (Adams): ";
+    const std::string m = std::string("top (") + method_name(GetParam()) + "): ";
     expect_within(m + "body rates, max relative error", worst_w, 1e-8);
     expect_within(m + "attitude, max error (rad)", worst_q, 1e-8);
     expect_within(m + "| |q|-1 | per step", worst_norm, 1e-12);
@@ -59,10 +59,9 @@ TEST_P(SymmetricTop, MatchesClosedFormPrecessionOver100NutationPeriods) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    All, SymmetricTop, testing::Values(Method::Erk, Method::Adams, Method::Bdf), [](const auto& p) {
-      return p.param == Method::Adams ? "Adams" : p.param == Method::Bdf ? "Bdf" : "Erk";
-    });
+INSTANTIATE_TEST_SUITE_P(All, SymmetricTop,
+                         testing::Values(Method::Dopri5, Method::Erk, Method::Adams, Method::Bdf),
+                         [](const auto& p) { return std::string(method_name(p.param)); });
 
 // Intermediate-axis rotation, principal moments (1, 2, 3) about axes given by
 // `principal` (body axes), so products of inertia appear when it is not I.
@@ -100,7 +99,8 @@ void dzhanibekov(const Eigen::Matrix3d& principal, const std::string& label, Met
 }
 
 TEST(Dzhanibekov, PrincipalAxesConserveEnergyAndMomentumAndFlip) {
-  dzhanibekov(Eigen::Matrix3d::Identity(), "principal (ERK)", Method::Erk);
+  dzhanibekov(Eigen::Matrix3d::Identity(), "principal (dopri5)", Method::Dopri5);
+  dzhanibekov(Eigen::Matrix3d::Identity(), "principal (erk)", Method::Erk);
   dzhanibekov(Eigen::Matrix3d::Identity(), "principal (Adams)", Method::Adams);
 }
 
@@ -108,7 +108,8 @@ TEST(Dzhanibekov, ProductsOfInertiaConserveEnergyAndMomentumAndFlip) {
   const Eigen::Matrix3d principal = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
                                      Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitY()))
                                         .toRotationMatrix();
-  dzhanibekov(principal, "full tensor (ERK)", Method::Erk);
+  dzhanibekov(principal, "full tensor (dopri5)", Method::Dopri5);
+  dzhanibekov(principal, "full tensor (erk)", Method::Erk);
   dzhanibekov(principal, "full tensor (Adams)", Method::Adams);
 }
 

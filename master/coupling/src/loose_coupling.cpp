@@ -37,10 +37,11 @@ std::vector<std::string> plan_extrapolation(CoupledSystem& sys, int order,
   return notes;
 }
 
-// After a step: outputs at the new point, the old ones kept for differences.
+// After a step: connected outputs at the new point, the old ones kept for
+// differences (recorded-only outputs are read by the recorder).
 void advance_outputs(CoupledSystem& sys, Component& c, int order) {
   std::swap(c.out, c.out_prev);
-  sys.read_outputs(c);
+  sys.read_connected_outputs(c);
   if (order >= 1) sys.read_output_derivatives(c);
 }
 

@@ -88,7 +88,10 @@ void CsvRecorder::append(double x) {
   buffer_.append(tmp, r.ptr);
 }
 
-void CsvRecorder::record(double t) {
+void CsvRecorder::record(double t, bool refresh) {
+  if (refresh)
+    for (std::size_t i = 0; i < system_.size(); ++i)
+      system_.read_recorded_outputs(system_.component(i));
   append(t);
   for (const Column& col : columns_) {
     buffer_ += ',';

@@ -45,19 +45,32 @@ void DiscardHandler::checkpoint() {
   since_checkpoint_.clear();
 }
 
-Termination DiscardHandler::terminate_at(const std::string& name) {
+Termination DiscardHandler::terminate_at(const std::string& name, CouplingAlgorithm& coupling) {
   Component& c = system_.component(system_.index(name));
   const double t_last = c.instance().last_successful_time();
-  for (std::size_t i = 0; i < system_.size(); ++i)
-    if (&system_.component(i) != &c) system_.component(i).out = start_out_[i];
+  system_.read_outputs(c);  // at t_last
+  const std::vector<double> last = c.out;
+  if (can_retry_) {
+    // Every other component exactly at the step's start: rewind the system.
+    rewind(coupling);
+    for (std::size_t i = 0; i < system_.size(); ++i) system_.read_outputs(system_.component(i));
+  } else {
+    for (std::size_t i = 0; i < system_.size(); ++i) {
+      Component& o = system_.component(i);
+      if (&o == &c) continue;
+      o.out = start_out_[i];  // connected outputs at the step's start
+      system_.read_recorded_outputs(o);
+    }
+  }
+  c.out = last;
   c.time = t_last;
-  system_.read_outputs(c);
   return {name, t_last};
 }
 
-std::optional<Termination> DiscardHandler::check_discard(const StepDiscarded& d) {
+std::optional<Termination> DiscardHandler::check_discard(const StepDiscarded& d,
+                                                         CouplingAlgorithm& coupling) {
   Component& c = system_.component(system_.index(d.component()));
-  if (c.instance().terminated_status()) return terminate_at(d.component());
+  if (c.instance().terminated_status()) return terminate_at(d.component(), coupling);
   if (!can_retry_)
     throw StepDiscarded(std::string(d.what()) + "; not retried: " + no_retry_reason_,
                         d.component());
@@ -90,7 +103,7 @@ std::optional<Termination> DiscardHandler::advance(CouplingAlgorithm& coupling, 
   try {
     coupling.step(system_, t, t_next - t);
   } catch (const StepDiscarded& d) {
-    if (auto term = check_discard(d)) return term;
+    if (auto term = check_discard(d, coupling)) return term;
     ++retries_;
     rewind(coupling);  // every FMU back at t
     return sub_steps(coupling, t, t_next);
@@ -112,7 +125,7 @@ std::optional<Termination> DiscardHandler::sub_steps(CouplingAlgorithm& coupling
     try {
       coupling.step(system_, t, end - t);
     } catch (const StepDiscarded& d) {
-      if (auto term = check_discard(d)) return term;
+      if (auto term = check_discard(d, coupling)) return term;
       snapshot_->restore();
       if (0.5 * (end - t) < whole * std::ldexp(1.0, -max_halvings_) * (1.0 - 1e-9))
         throw StepDiscarded(std::string(d.what()) + "; retried with steps halved " +

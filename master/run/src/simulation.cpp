@@ -91,7 +91,7 @@ RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRec
                                          " s (fmi2DoStep returned Discard, fmi2Terminated true)");
         r.terminated_by = end->component;
         r.end_time = end->time;
-        if (recorder != nullptr && end->time > t_recorded) recorder->record(end->time);
+        if (recorder != nullptr && end->time > t_recorded) recorder->record(end->time, false);
         break;
       }
     } catch (const std::exception& e) {

@@ -54,6 +54,16 @@ std::vector<std::string> StepDoublingControl::prepare(CoupledSystem& sys) {
 
 void StepDoublingControl::outputs(CoupledSystem& sys, std::vector<double>& y) const {
   y.resize(slots_.size());
+  // The couplings read only the connected outputs after a step: read the
+  // others chosen by --error-on here.
+  std::size_t refreshed = sys.size();
+  for (const auto& s : slots_) {
+    Component& c = sys.component(s.component);
+    if (s.slot >= c.connected_outputs() && refreshed != s.component) {
+      sys.read_recorded_outputs(c);
+      refreshed = s.component;
+    }
+  }
   for (std::size_t j = 0; j < slots_.size(); ++j)
     y[j] = sys.component(slots_[j].component).out[slots_[j].slot];
 }

@@ -67,18 +67,29 @@ void CoupledSystem::do_step(Component& c, double t, double h) {
   c.time = t + h;
 }
 
-void CoupledSystem::read_outputs(Component& c) {
-  if (c.out_vrs.empty()) return;
+namespace {
+// Reads output slots [first, last) of c; NonFiniteOutput on NaN/inf.
+void read_slots(Component& c, std::size_t first, std::size_t last) {
+  if (last <= first) return;
   FmuInstance& inst = c.instance();
-  inst.check(
-      inst.api().fmi2GetReal(inst.component(), c.out_vrs.data(), c.out_vrs.size(), c.out.data()),
-      "fmi2GetReal");
-  for (std::size_t i = 0; i < c.out.size(); ++i)
+  inst.check(inst.api().fmi2GetReal(inst.component(), c.out_vrs.data() + first, last - first,
+                                    c.out.data() + first),
+             "fmi2GetReal");
+  for (std::size_t i = first; i < last; ++i)
     if (!std::isfinite(c.out[i])) {
       std::ostringstream msg;
       msg << "output '" << c.name() << "." << c.out_names[i] << "' is " << c.out[i];
       throw NonFiniteOutput(msg.str(), fmi2Error);
     }
+}
+}  // namespace
+
+void CoupledSystem::read_outputs(Component& c) { read_slots(c, 0, c.out_vrs.size()); }
+void CoupledSystem::read_connected_outputs(Component& c) {
+  read_slots(c, 0, c.connected_outputs());
+}
+void CoupledSystem::read_recorded_outputs(Component& c) {
+  read_slots(c, c.connected_outputs(), c.out_vrs.size());
 }
 
 void CoupledSystem::read_output_derivatives(Component& c) {

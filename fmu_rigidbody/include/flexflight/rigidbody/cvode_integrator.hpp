@@ -1,5 +1,5 @@
 // A small RAII wrapper of SUNDIALS 6.4 CVODE for a serial ODE y' = f(t, y)
-// (settings.method Adams or Bdf; Erk is refused).
+// (settings.method Adams or Bdf; the others are refused).
 //
 // Every call of integrate() restarts the method from the given initial value
 // (CVodeReInit): nothing of an earlier call is kept, so an integration

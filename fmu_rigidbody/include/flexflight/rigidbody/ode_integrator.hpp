@@ -1,6 +1,7 @@
-// The integrators of the rigid body: one interface over SUNDIALS 6.4's
-// ARKODE explicit Runge–Kutta (ERKStep, the default) and CVODE (Adams or
-// BDF), for a serial ODE y' = f(t, y) advanced from t0 to exactly t1.
+// The integrators of the rigid body: one interface over Boost.Odeint's
+// Dormand–Prince 5(4) (the default), SUNDIALS 6.4's ARKODE explicit
+// Runge–Kutta (ERKStep) and CVODE (Adams or BDF), for a serial ODE
+// y' = f(t, y) advanced from t0 to exactly t1.
 //
 // Every integrate() call starts afresh from its arguments, so a result
 // depends on them only and a restored state reproduces a run bit for bit.
@@ -18,11 +19,15 @@ namespace ff::rb {
 enum class Method {
   Adams,  // CVODE Adams–Moulton, fixed-point iteration
   Bdf,    // CVODE BDF, Newton iteration with a dense difference-quotient Jacobian
-  Erk     // ARKODE ERKStep, Dormand–Prince 7-4-5 (order 5, embedded order 4; FSAL)
+  Erk,    // ARKODE ERKStep, Dormand–Prince 7-4-5 (order 5, embedded order 4; FSAL)
+  Dopri5  // Boost.Odeint runge_kutta_dopri5, controlled (the same scheme, header-only)
 };
 
+// "dopri5", "erk", "adams", "bdf" (the FMU's enumeration names).
+const char* method_name(Method method);
+
 struct IntegratorSettings {
-  Method method = Method::Erk;
+  Method method = Method::Dopri5;
   double rtol = 1e-10;
   double atol = 1e-12;
   long max_steps = 1'000'000;  // per integrate() call
@@ -44,7 +49,7 @@ struct IntegrationStats {
   long rhs_evaluations = 0;  // including those of BDF's difference-quotient Jacobian
   long nonlinear_failures = 0;
   long error_test_failures = 0;
-  double next_step = 0.0;  // ERK: the internal step its controller proposes next (CVODE: 0)
+  double next_step = 0.0;  // Runge–Kutta: the internal step to start the next call with (CVODE: 0)
 };
 
 class OdeIntegrator {
@@ -54,8 +59,8 @@ class OdeIntegrator {
   virtual const IntegratorSettings& settings() const = 0;
 
   // Advances y (size() values) from t0 to exactly t1 > t0, starting afresh.
-  // `first_step` > 0 is the first internal step to try (ERK; CVODE ignores
-  // it), 0 lets the method estimate it. Throws std::runtime_error with the
+  // `first_step` > 0 is the first internal step to try (Runge–Kutta; CVODE
+  // ignores it), 0 lets the method choose it. Throws std::runtime_error with the
   // solver's message when it fails, or the right-hand side's own exception.
   virtual IntegrationStats integrate(OdeSystem& system, double t0, double t1, std::span<double> y,
                                      double first_step) = 0;

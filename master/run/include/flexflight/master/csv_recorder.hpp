@@ -28,8 +28,10 @@ class CsvRecorder {
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
 
-  // Appends the row for time t from the components' current values.
-  void record(double t);
+  // Appends the row for time t from the components' current values; with
+  // `refresh` the recorded-only (unconnected) Real outputs are read first
+  // (the couplings read only the connected ones after a step).
+  void record(double t, bool refresh = true);
   void flush();
   const std::vector<std::string>& columns() const { return names_; }
   long rows() const { return rows_; }

@@ -46,9 +46,8 @@ class DiscardHandler {
 
   // Advances every component from t to t_next with `coupling` (sub-steps when
   // a step is discarded). Returns the termination when an FMU ends the
-  // simulation (the other components' recorded values are then those at the
-  // start of the failed (sub-)step, the terminating one's at its last
-  // successful time); nullopt when t_next was reached. Throws the
+  // simulation (every component's outputs then read for the last row: see
+  // terminate_at); nullopt when t_next was reached. Throws the
   // StepDiscarded (or any failure) when the step cannot be completed. The
   // coupling must repeat a step exactly given the same system state (true of
   // Jacobi and Gauss-Seidel).
@@ -61,9 +60,13 @@ class DiscardHandler {
   void keep_start_outputs();
   void checkpoint();                         // save every FMU's state here
   void rewind(CouplingAlgorithm& coupling);  // to the start of the step: checkpoint + repeat
-  Termination terminate_at(const std::string& component);
+  // The row at the termination: the terminating component's outputs at its
+  // last successful time, the others' at the step's start (rewound when the
+  // system can be; else connected outputs from then and unconnected ones as
+  // the FMUs have them).
+  Termination terminate_at(const std::string& component, CouplingAlgorithm& coupling);
   // The termination, or nullopt when the step may be retried; throws when not.
-  std::optional<Termination> check_discard(const StepDiscarded& d);
+  std::optional<Termination> check_discard(const StepDiscarded& d, CouplingAlgorithm& coupling);
   std::optional<Termination> sub_steps(CouplingAlgorithm& coupling, double t, double t_next);
 
   CoupledSystem& system_;

@@ -117,6 +117,10 @@ class CoupledSystem {
   void do_step(Component& c, double t, double h);
   // Reads every output slot at the component's time; NonFiniteOutput on NaN/inf.
   void read_outputs(Component& c);
+  // The same for the connected slots only (after every step), and for the
+  // recorded-only ones (at recorded points).
+  void read_connected_outputs(Component& c);
+  void read_recorded_outputs(Component& c);
   // d/dt of the connected outputs at the component's time: from the FMU when
   // maxOutputDerivativeOrder >= 1, else a backward difference (0 at first).
   void read_output_derivatives(Component& c);
