@@ -86,14 +86,18 @@ constexpr double kStop = 0.012;  // s, about half a pitch period
 const std::string kPitch0 = "0.017453";  // rad, theta0 = 1 deg (velocity along x: alpha0 = 1 deg)
 
 // The system's common settings: the ARL case with the cone-cylinder's centroid, no initial
-// pitch or yaw rate, 1 deg pitch.
+// pitch or yaw rate, 1 deg pitch, velocity along x at Mach 3, 2500 rad/s spin, no roll, at the
+// origin (set here: the shipped case flies the paper's Tab. 1).
 std::string flight(const std::string& model_settings, const std::string& csv, double stop) {
   std::ostringstream cmd;
   cmd << "'" << env("FF_FLEXFLIGHT") << "' run '" << env("FF_ARL_SSP") << "' --no-progress"
       << " --step " << kStep << " --stop " << stop << " -o " << csv << " --set flow.x_cg=" << kXcg
       << " --set flow.x_ref=" << kXcg
       << " --set 'body.euler0[1]=0' --set 'body.euler0[2]=" << kPitch0
-      << "' --set 'body.omega_B0[2]=0' --set 'body.omega_B0[3]=0' " << model_settings;
+      << "' --set 'body.omega_B0[2]=0' --set 'body.omega_B0[3]=0'"
+      << " --set 'body.euler0[3]=0' --set 'body.omega_B0[1]=2500' --set 'body.v_I0[1]=1020.88'"
+      << " --set 'body.v_I0[2]=0' --set 'body.v_I0[3]=0' --set 'body.r_I0[1]=0'"
+      << " --set 'body.r_I0[2]=0' --set 'body.r_I0[3]=0' " << model_settings;
   return cmd.str();
 }
 
