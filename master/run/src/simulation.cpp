@@ -99,6 +99,7 @@ RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRec
                                    " s to " + time_text(t_next) + " s");
       break;
     }
+    const double t_step = t;
     t = t_next;
     r.steps = k + 1;
     r.end_time = t;
@@ -107,6 +108,10 @@ RunResult run_simulation(CoupledSystem& sys, CouplingAlgorithm& coupling, CsvRec
         recorder->record(t);
         t_recorded = t;
       }
+    } catch (const NonFiniteOutput& e) {  // a recorded-only output, read for the row
+      fail(RunOutcome::Failed, std::string(e.what()) + ", in the step from t = " +
+                                   time_text(t_step) + " s to " + time_text(t) + " s");
+      break;
     } catch (const std::exception& e) {
       fail(RunOutcome::Failed, std::string("recording at t = ") + time_text(t) + " s: " + e.what());
       break;
