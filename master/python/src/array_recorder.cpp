@@ -35,7 +35,10 @@ ArrayRecorder::ArrayRecorder(CoupledSystem& system, const std::vector<std::strin
                                   "' matches no variable (names are instance.variable)");
 }
 
-void ArrayRecorder::record(double t) {
+void ArrayRecorder::record(double t, bool refresh) {
+  if (refresh)
+    for (std::size_t i = 0; i < system_.size(); ++i)
+      system_.read_recorded_outputs(system_.component(i));
   time_.push_back(t);
   for (RecordedColumn& col : columns_) {
     Component& c = system_.component(col.component);

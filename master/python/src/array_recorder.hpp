@@ -28,7 +28,8 @@ class ArrayRecorder final : public Recorder {
  public:
   // std::invalid_argument naming the pattern when one matches no variable.
   ArrayRecorder(CoupledSystem& system, const std::vector<std::string>& patterns = {});
-  void record(double t) override;
+  using Recorder::record;
+  void record(double t, bool refresh) override;
   const std::vector<double>& time() const { return time_; }
   std::vector<RecordedColumn>& columns() { return columns_; }
 

@@ -29,8 +29,8 @@ class CsvRecorder : public Recorder {
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
 
-  // Appends the row for time t from the components' current values.
-  void record(double t) override;
+  using Recorder::record;
+  void record(double t, bool refresh) override;
   void flush() override;
   const std::vector<std::string>& columns() const { return names_; }
   long rows() const { return rows_; }

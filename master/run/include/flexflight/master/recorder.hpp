@@ -8,8 +8,11 @@ namespace ff::master {
 class Recorder {
  public:
   virtual ~Recorder() = default;
-  // Appends the row for time t from the components' current values.
-  virtual void record(double t) = 0;
+  // Appends the row for time t from the components' current values; with
+  // `refresh` the recorded-only (unconnected) Real outputs are read first
+  // (the couplings read only the connected ones after a step).
+  virtual void record(double t, bool refresh) = 0;
+  void record(double t) { record(t, true); }
   virtual void flush() {}
 };
 

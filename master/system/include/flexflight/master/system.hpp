@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -20,6 +21,18 @@ namespace ff::master {
 class NonFiniteOutput : public FmuCallError {
  public:
   using FmuCallError::FmuCallError;
+};
+
+// fmi2DoStep returned fmi2Discard: the step was not completed (FMI 2.0 CS).
+// The run asks the component whether it terminated, else may retry.
+class StepDiscarded : public FmuCallError {
+ public:
+  StepDiscarded(const std::string& what, std::string component)
+      : FmuCallError(what, fmi2Discard), component_(std::move(component)) {}
+  const std::string& component() const { return component_; }
+
+ private:
+  std::string component_;
 };
 
 // A Real connection: dst.in[dst_slot] = factor * src.out[src_slot] + offset
@@ -105,10 +118,14 @@ class CoupledSystem {
   // Index of the component of that name; std::out_of_range naming it when absent.
   std::size_t index(const std::string& name) const;
 
-  // fmi2DoStep, timed; fmi2Discard (and worse) throws FmuCallError.
+  // fmi2DoStep, timed; fmi2Discard throws StepDiscarded, worse FmuCallError.
   void do_step(Component& c, double t, double h);
   // Reads every output slot at the component's time; NonFiniteOutput on NaN/inf.
   void read_outputs(Component& c);
+  // The same for the connected slots only (after every step), and for the
+  // recorded-only ones (at recorded points).
+  void read_connected_outputs(Component& c);
+  void read_recorded_outputs(Component& c);
   // d/dt of the connected outputs at the component's time: from the FMU when
   // maxOutputDerivativeOrder >= 1, else a backward difference (0 at first).
   void read_output_derivatives(Component& c);
