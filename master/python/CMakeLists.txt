@@ -26,3 +26,4 @@ pybind11_add_module(flexflight_python src/module.cpp)
 set_target_properties(flexflight_python PROPERTIES OUTPUT_NAME flexflight
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(flexflight_python PRIVATE ff_scripted)
+ff_target_warnings(flexflight_python)
