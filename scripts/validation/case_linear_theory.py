@@ -101,14 +101,12 @@ def linear_theory(build):
                "McCoy: λ = −(H ∓ P(2T − H)/√(P² − 4M))/2", "1/m")
     fig, ax = plt.subplots(figsize=(5, 4))
     ax.plot(np.degrees(xg.real), np.degrees(xg.imag), lw=0.7, label="6-DOF (FMUs)")
-    n = np.arange(len(grid))
     K = np.linalg.lstsq(np.stack([np.exp(ref[0] * grid), np.exp(ref[1] * grid)], 1), xg, rcond=None)[0]
     model = K[0] * np.exp(ref[0] * grid) + K[1] * np.exp(ref[1] * grid)
     ax.plot(np.degrees(model.real[::3]), np.degrees(model.imag[::3]), "k.", ms=1.5,
             label="linear theory (amplitudes fitted)")
     ax.set_xlabel("ξ horizontal [deg]"); ax.set_ylabel("ξ vertical [deg]"); ax.set_aspect("equal")
     ax.legend(fontsize=7)
-    del n
     c.figure(fig, "Complex yaw over 120 m: the coupled 6-DOF against the two-mode linear-theory solution "
                   "(roots from the theory, only the two complex amplitudes fitted).")
     return c
