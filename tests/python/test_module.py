@@ -144,7 +144,8 @@ class SeveralSystems(unittest.TestCase):
     def test_two_systems_in_one_process(self):
         rec = ["body.r_I[*]", "body.omega_B[1]"]
         a, b = flexflight.System(ARL), flexflight.System(ARL)
-        b["body.omega_B0[1]"] = 2000.0
+        spin_a = a["body.omega_B0[1]"]  # the case's own initial spin, whatever it is
+        b["body.omega_B0[1]"] = 0.8 * spin_a
         alone_a = flexflight.System(ARL).run(stop=0.02, record=rec)
         results = {}
         threads = [threading.Thread(target=lambda k=k, s=s: results.update({k: s.run(stop=0.02, record=rec)}))
@@ -155,8 +156,8 @@ class SeveralSystems(unittest.TestCase):
             t.join()
         for name in alone_a:
             self.assertTrue(np.array_equal(results["a"][name], alone_a[name]), name)
-        self.assertAlmostEqual(results["b"]["body.omega_B[1]"][0], 2000.0)
-        self.assertAlmostEqual(results["a"]["body.omega_B[1]"][0], 2500.0)
+        self.assertAlmostEqual(results["b"]["body.omega_B[1]"][0], 0.8 * spin_a)
+        self.assertAlmostEqual(results["a"]["body.omega_B[1]"][0], spin_a)
         # The settings of one never reach the other.
         self.assertEqual(a.settings, {})
 
