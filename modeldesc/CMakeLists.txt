@@ -6,7 +6,8 @@ add_library(ff_modeldesc STATIC
   src/xml_writer.cpp
   src/xml_reader.cpp
   src/resource_uri.cpp
-  src/si_units.cpp)
+  src/si_units.cpp
+  src/file_limits.cpp)
 target_include_directories(ff_modeldesc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ff_modeldesc PRIVATE ${FF_PUGIXML})
 set_target_properties(ff_modeldesc PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -19,8 +20,10 @@ set_target_properties(ff_fmi2_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISI
 ff_target_warnings(ff_fmi2_model)
 
 # The fmi2 C functions; an object library so every function lands in the FMU.
-add_library(ff_fmi2_export OBJECT export/instance.cpp export/fmi2_functions.cpp)
-target_link_libraries(ff_fmi2_export PUBLIC ff_fmi2_model)
+find_package(ZLIB REQUIRED)  # CRC-32 of the FMU states (zlib1g-dev, via libzip-dev)
+add_library(ff_fmi2_export OBJECT export/instance.cpp export/state_frame.cpp
+  export/fmi2_functions.cpp)
+target_link_libraries(ff_fmi2_export PUBLIC ff_fmi2_model ZLIB::ZLIB)
 set_target_properties(ff_fmi2_export PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 ff_target_warnings(ff_fmi2_export)
 

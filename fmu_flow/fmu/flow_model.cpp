@@ -94,10 +94,12 @@ void FlowModel::register_parameters() {
   t.real_array("wind_I", wind_I_, "steady wind, inertial axes").parameter().unit("m/s");
   t.integer("body_strips", body_strips_, "body strips, at least (model = strip)")
       .parameter()
-      .min(1);
+      .min(1)
+      .max(kMaxBodyStrips);
   t.integer("fin_strips", fin_strips_, "spanwise strips per fin (model = strip)")
       .parameter()
-      .min(1);
+      .min(1)
+      .max(kMaxFinStrips);
   t.string("modal_file", modal_file_,
            "modal data file (fmu_modal/README.md) for the elastic terms (model = strip), "
            "resources/ first")
@@ -178,7 +180,32 @@ aero::ReferenceGeometry FlowModel::reference() const {
   return ref;
 }
 
+void FlowModel::check_work_bounds() const {
+  // Bounded work per doStep: every count that sizes memory or a loop has a cap.
+  auto at_most = [](const char* name, int value, int cap) {
+    if (value > cap)
+      throw std::invalid_argument(std::string(name) + " = " + std::to_string(value) +
+                                  " is above its maximum " + std::to_string(cap));
+  };
+  at_most("body_strips", body_strips_, kMaxBodyStrips);
+  at_most("fin_strips", fin_strips_, kMaxFinStrips);
+  at_most("cfd_inner_iterations", cfd_settings_.inner_iterations, 100'000);
+  at_most("cfd_steady_iterations", cfd_settings_.steady_iterations, 1'000'000);
+  at_most("cfd_threads", cfd_settings_.threads, 256);
+  if (!(cfd_settings_.cfl > 0) || !std::isfinite(cfd_settings_.cfl))
+    throw std::invalid_argument("cfd_cfl must be > 0 and finite, got " +
+                                std::to_string(cfd_settings_.cfl));
+  for (const auto& [name, drop] : {std::pair{"cfd_inner_drop", cfd_settings_.inner_drop},
+                                   {"cfd_steady_drop", cfd_settings_.steady_drop}})
+    if (!(drop >= 0) || !std::isfinite(drop))
+      throw std::invalid_argument(std::string(name) + " must be >= 0 and finite, got " +
+                                  std::to_string(drop));
+}
+
 void FlowModel::build() {
+  check_work_bounds();
+  if (model_ == Cfd && vtk_every_ > 0)
+    fmi::ModelContext::check_output_path("vtk_prefix", vtk_prefix_);
   if (!(d_ref_ > 0) || !std::isfinite(d_ref_))
     throw std::invalid_argument("d_ref must be > 0, got " + std::to_string(d_ref_));
   if (!(S_ref_ >= 0) || !std::isfinite(S_ref_))

@@ -40,7 +40,8 @@ class FlowModel final : public fmi::Model {
   void register_parameters();
   void register_inputs_and_outputs();
   aero::ReferenceGeometry reference() const;
-  void build();  // validate parameters, read the case files, make the model
+  void check_work_bounds() const;  // counts and CFD settings within their caps
+  void build();                    // validate parameters, read the case files, make the model
   void build_modal();
   aero::StripLoads strip_loads(const aero::FlightCondition& fc);
   void register_cfd_parameters();
@@ -61,6 +62,7 @@ class FlowModel final : public fmi::Model {
   double fin_cant_ = 0.021468, h0_ = 0.0;  // ARL: 1.23 deg
   Vec3 wind_I_{};
   int body_strips_ = 200, fin_strips_ = 10;
+  static constexpr int kMaxBodyStrips = 100'000, kMaxFinStrips = 10'000;
   static constexpr std::size_t kModes = 16;  // declared size of the modal arrays
   std::string modal_file_ = "aim7.modal";
   int n_modes_ = 0;

@@ -149,7 +149,10 @@ void FlowModel::save_state(md::ByteWriter& out) const {
 void FlowModel::restore_state(md::ByteReader& in) {
   const auto steps = in.get<std::int32_t>();
   std::vector<double> solved_for = in.get_vector<double>();
-  if (in.get<std::uint8_t>() != 0) {
+  const bool has_cfd = in.get<bool>();
+  if (steps < 0 || (has_cfd && model_ != Cfd))
+    throw std::runtime_error("FMU state: CFD data do not fit model = " + std::to_string(model_));
+  if (has_cfd) {
     const std::vector<char> bytes = in.get_bytes();
     if (!cfd_) build();
     cfd_->restore(bytes);

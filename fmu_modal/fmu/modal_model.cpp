@@ -182,12 +182,24 @@ void ModalModel::do_step(double /*t*/, double h) {
   }
 }
 
-void ModalModel::save_state(md::ByteWriter& out) const { out.put(in_initialization_); }
+void ModalModel::save_state(md::ByteWriter& out) const {
+  out.put(in_initialization_);
+  out.put(loaded_.has_value());
+}
 
 void ModalModel::restore_state(md::ByteReader& in) {
-  in_initialization_ = in.get<bool>();
-  // The layer has restored the parameters: rebuild from them if they differ.
-  if (!in_initialization_) configure();
+  const bool in_initialization = in.get<bool>();
+  const bool configured = in.get<bool>();
+  // The layer has restored the parameters: rebuild from them if they differ,
+  // or stay unconfigured as the saved instance was (so that putting back a
+  // state saved before initialization cannot fail on its parameters).
+  if (configured) {
+    configure();
+  } else {
+    oscillators_.clear();
+    loaded_.reset();
+  }
+  in_initialization_ = in_initialization;
 }
 
 }  // namespace ff::modal

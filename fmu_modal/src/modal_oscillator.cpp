@@ -21,25 +21,36 @@ ModalState ModalOscillator::step(const ModalState& s, double Q0, double Q1, doub
   // Particular solution of the ramp, q_p(τ) = a + b τ.
   const double b = Q1 / (mass_ * w2);
   const double a = (Q0 / mass_ - 2.0 * sigma * b) / w2;
-  // Homogeneous part e = q − q_p: e(h) = exp(−σh) [(c + σ S) e0 + S ė0],
-  // ė(h) = exp(−σh) [−ω² S e0 + (c − σ S) ė0], with c = cos ω_d h and
-  // S = sin(ω_d h)/ω_d (cosh and sinh/μ when over-damped, 1 and h at ζ = 1).
-  const double disc = 1.0 - zeta_ * zeta_;
-  double c = 1.0, S = h;
-  if (disc > 0) {
-    const double wd = omega_ * std::sqrt(disc);
-    c = std::cos(wd * h);
-    S = wd * h > 1e-8 ? std::sin(wd * h) / wd : h * (1.0 - wd * wd * h * h / 6.0);
-  } else if (disc < 0) {
-    const double mu = omega_ * std::sqrt(-disc);
-    c = std::cosh(mu * h);
-    S = mu * h > 1e-8 ? std::sinh(mu * h) / mu : h * (1.0 + mu * mu * h * h / 6.0);
+  // Homogeneous part e = q − q_p: e(h) = D_c e0 + σ D_S e0 + D_S ė0 and
+  // ė(h) = −ω² D_S e0 + D_c ė0 − σ D_S ė0 with D_c = exp(−σh) c, D_S = exp(−σh) S,
+  // c = cos ω_d h and S = sin(ω_d h)/ω_d (cosh and sinh/μ when over-damped,
+  // 1 and h at ζ = 1). Over-damped, cosh and sinh are never formed (they
+  // overflow for μh ≳ 710 while exp(−σh) underflows): with the slow rate
+  // r = σ − μ = ω / (ζ + √(ζ²−1)) ≥ 0, D_c = exp(−rh) (1 + exp(−2μh)) / 2 and
+  // D_S = −exp(−rh) expm1(−2μh) / (2μ), every factor in [0, 1] or ≤ h.
+  double Dc = 0.0, DS = 0.0;
+  if (zeta_ < 1.0) {
+    const double wd = omega_ * std::sqrt((1.0 - zeta_) * (1.0 + zeta_));
+    const double decay = std::exp(-sigma * h);
+    const double S = wd * h > 1e-8 ? std::sin(wd * h) / wd : h * (1.0 - wd * wd * h * h / 6.0);
+    Dc = decay * std::cos(wd * h);
+    DS = decay * S;
+  } else if (zeta_ == 1.0) {
+    const double decay = std::exp(-sigma * h);
+    Dc = decay;
+    DS = decay * h;
+  } else {
+    const double root = std::sqrt(zeta_ - 1.0) * std::sqrt(zeta_ + 1.0);  // √(ζ²−1), no overflow
+    const double mu = omega_ * root;
+    const double slow = std::exp(-h * (omega_ / (zeta_ + root)));
+    const double two_mu_h = 2.0 * mu * h;
+    Dc = 0.5 * slow * (1.0 + std::exp(-two_mu_h));
+    DS = two_mu_h > 1e-300 ? -slow * std::expm1(-two_mu_h) / (2.0 * mu) : slow * h;
   }
-  const double decay = std::exp(-sigma * h);
   const double e0 = s.q - a, edot0 = s.qdot - b;
   ModalState out;
-  out.q = a + b * h + decay * ((c + sigma * S) * e0 + S * edot0);
-  out.qdot = b + decay * (-w2 * S * e0 + (c - sigma * S) * edot0);
+  out.q = a + b * h + (Dc + sigma * DS) * e0 + DS * edot0;
+  out.qdot = b + (-w2 * DS) * e0 + (Dc - sigma * DS) * edot0;
   return out;
 }
 

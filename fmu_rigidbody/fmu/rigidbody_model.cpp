@@ -82,7 +82,7 @@ void RigidBodyModel::register_parameters() {
       .unit("s")
       .min(0.0);
   t.enumeration("method", "RigidBody.Method", method_, "CVODE method").parameter();
-  t.integer("max_steps", max_steps_, "most CVODE steps in one doStep").parameter().min(1);
+  t.integer("max_steps", max_steps_, "most CVODE steps in one doStep").parameter().min(1).max(1e6);
 }
 
 void RigidBodyModel::register_inputs_and_outputs() {
@@ -268,23 +268,47 @@ void RigidBodyModel::compute_outputs() {
   update_outputs(l.F_B, l.M_B);
 }
 
+void RigidBodyModel::check_rotation_per_step(const Loads& l, double h) const {
+  // The integrator's work grows with the angle turned in one communication
+  // step (its internal steps resolve each turn): bounded work means refusing
+  // rates or moments that would turn the body more than this in one step.
+  constexpr double kMaxTurn = 1e4;  // rad, ~1600 revolutions
+  const State s = state();
+  const Kinematics k = propagator_->dynamics().kinematics(s, l.F_B, l.M_B);
+  const double turn = s.omega_B.norm() * h + 0.5 * k.omegadot_B.norm() * h * h;
+  if (!(turn <= kMaxTurn)) {
+    std::ostringstream msg;
+    msg << "omega_B = " << s.omega_B.norm() << " rad/s and M_B (angular acceleration "
+        << k.omegadot_B.norm() << " rad/s2) would turn the body by " << turn
+        << " rad in one step of " << h << " s (at most " << kMaxTurn << ")";
+    throw std::invalid_argument(msg.str());
+  }
+}
+
 void RigidBodyModel::do_step(double /*t*/, double h) {
   if (!propagator_) configure();
   const Loads l = loads();
+  check_rotation_per_step(l, h);
   const State next = propagator_->advance(state(), h, l);
   store(next);
   // Outputs at the step's end, with the inputs as interpolated there.
   update_outputs(l.force(h), l.moment(h));
 }
 
-void RigidBodyModel::save_state(md::ByteWriter& out) const { out.put(in_initialization_); }
+void RigidBodyModel::save_state(md::ByteWriter& out) const {
+  out.put(in_initialization_);
+  out.put(propagator_ != nullptr);
+}
 
 void RigidBodyModel::restore_state(md::ByteReader& in) {
-  in_initialization_ = in.get<bool>();
-  // The layer has restored the parameters already; rebuild from them at the
-  // next step (the propagator keeps nothing between steps).
+  const bool in_initialization = in.get<bool>();
+  const bool configured = in.get<bool>();
+  // The layer has restored the parameters already; rebuild from them (the
+  // propagator keeps nothing between steps), or stay unconfigured as the saved
+  // instance was, so that a state saved before initialization always restores.
   propagator_.reset();
-  if (!in_initialization_) configure();
+  if (configured) configure();
+  in_initialization_ = in_initialization;
 }
 
 }  // namespace ff::rb

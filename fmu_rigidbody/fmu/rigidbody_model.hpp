@@ -34,6 +34,7 @@ class RigidBodyModel final : public fmi::Model {
   State state() const;         // from the state variables
   void store(const State& s);  // into the state variables
   Loads loads() const;         // inputs and their derivatives
+  void check_rotation_per_step(const Loads& l, double h) const;  // bounded integrator work
   void update_outputs(const Eigen::Vector3d& F_B, const Eigen::Vector3d& M_B);
 
   using Vec3 = std::array<double, 3>;

@@ -13,13 +13,14 @@
 
 #include <unistd.h>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 
 using namespace ff;
 
 namespace {
 
-// Set by SIGINT; the run loop polls it, flushes and stops.
+// Set by SIGINT and SIGTERM; the run loop polls it, flushes and stops.
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
@@ -122,8 +123,10 @@ int run_command(const RunArgs& a) {
           ") from " + std::to_string(ro.start_time) + " to " + std::to_string(ro.stop_time) +
           " s, step " + std::to_string(ro.step) + " s");
     std::signal(SIGINT, on_sigint);
+    std::signal(SIGTERM, on_sigint);  // the same orderly stop: temporary folders go too
     const master::RunResult r = master::run_simulation(system, *coupling, &recorder, ro);
     std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
     if (info)
       for (const auto& n : r.notes) say(n);
     std::cerr << master::format_summary(r, system, &recorder);
@@ -218,6 +221,10 @@ int main(int argc, char** argv) {
   run->add_option("--log-level", ra.log_level, "error, warning (default), info or debug")
       ->check(CLI::IsMember({"error", "warning", "info", "debug"}));
   run->add_flag("--no-progress", ra.no_progress, "no progress bar even on a terminal");
+  bool allow_output_anywhere = false;
+  run->add_flag("--allow-output-anywhere", allow_output_anywhere,
+                "let output paths from FMU parameters (e.g. Flow's vtk_prefix) leave the "
+                "working folder");
 
   app::TrimArgs ta;
   CLI::App* trim = app.add_subcommand("trim", "trim initial conditions with Ipopt, write a .ssv");
@@ -242,6 +249,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? app::kOk : app::kBadUsage;
   }
+  if (*run && allow_output_anywhere) setenv("FF_ALLOW_OUTPUT_ANYWHERE", "1", 1);  // FMUs read it
   if (*run) return run_command(ra);
   if (*trim) return app::trim_command(ta);
   try {

@@ -34,12 +34,17 @@ constexpr unsigned kStatus = kStep | kFailed | kCanceled | kTerm;
 
 // Runs `body` on the instance; UsageError leaves the state alone, a model
 // failure (any other exception) has already moved the instance to Error
-// where it happened, and an unknown exception makes it Fatal.
+// where it happened, and an unknown exception or running out of memory makes
+// it Fatal: from then on every call but fmi2FreeInstance returns fmi2Error.
 template <class Body>
 fmi2Status guarded(fmi2Component c, const char* function, unsigned allowed, Body&& body) {
   if (c == nullptr) return fmi2Error;  // nowhere to log: the importer passed no instance
   auto* inst = static_cast<Instance*>(c);
-  if (inst->state() == FmuState::Fatal) return fmi2Error;
+  if (inst->state() == FmuState::Fatal) {
+    inst->log(ff::fmi::Status::Error, "logStatusError",
+              std::string(function) + ": the instance is Fatal (only fmi2FreeInstance is allowed)");
+    return fmi2Error;
+  }
   try {
     inst->log_call(function);
     inst->require_state(allowed, function);
@@ -49,12 +54,14 @@ fmi2Status guarded(fmi2Component c, const char* function, unsigned allowed, Body
     inst->log(ff::fmi::Status::Error, "logStatusError", std::string(function) + ": " + e.what());
     return fmi2Error;
   } catch (const std::bad_alloc&) {
+    inst->enter_fatal_state();
     inst->log(ff::fmi::Status::Fatal, "logStatusFatal", std::string(function) + ": out of memory");
     return fmi2Fatal;
   } catch (const std::exception& e) {
     inst->log(ff::fmi::Status::Error, "logStatusError", std::string(function) + ": " + e.what());
     return fmi2Error;
   } catch (...) {
+    inst->enter_fatal_state();
     inst->log(ff::fmi::Status::Fatal, "logStatusFatal",
               std::string(function) + ": unknown exception");
     return fmi2Fatal;

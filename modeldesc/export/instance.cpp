@@ -1,5 +1,7 @@
 #include "instance.hpp"
 
+#include "state_frame.hpp"
+
 #include <flexflight/fmi2/description_builder.hpp>
 #include <flexflight/fmi2/resource_uri.hpp>
 
@@ -9,8 +11,6 @@
 namespace ff::fmi {
 
 namespace {
-constexpr std::uint32_t kStateMagic = 0x54534646;  // "FFST"
-constexpr std::uint32_t kStateVersion = 1;
 
 fmi2Status to_fmi(Status s) {
   switch (s) {
@@ -89,6 +89,7 @@ Instance::~Instance() = default;
 void Instance::create_model() {
   model_ = ff::fmi::create_model(context_);
   description_ = build_model_description(*model_);
+  outputs_always_finite_ = model_->info().outputs_always_finite;
   state_ = FmuState::Instantiated;
   start_time_ = time_ = 0.0;
   stop_time_defined_ = false;
@@ -172,6 +173,7 @@ void Instance::enter_initialization_mode() {
 void Instance::exit_initialization_mode() {
   try {
     model_->exit_initialization();
+    check_outputs_finite();
   } catch (...) {
     state_ = FmuState::Error;
     throw;
@@ -221,6 +223,27 @@ void Instance::check_settable(const md::ScalarVariable& v) const {
   }
 }
 
+void Instance::check_enumeration(const md::ScalarVariable& v, int value) const {
+  const md::SimpleType* type = description_.find_type(v.declared_type);
+  if (type == nullptr) return;
+  for (const auto& item : type->items)
+    if (item.value == value) return;
+  throw UsageError("'" + v.name + "' = " + std::to_string(value) + " is no item of " +
+                   v.declared_type);
+}
+
+void Instance::check_outputs_finite() const {
+  if (!outputs_always_finite_) return;
+  const auto& vars = model_->variables();
+  for (std::size_t k = 0; k < vars.size(); ++k) {
+    const md::ScalarVariable& v = vars.variable(k);
+    if (v.type != md::VarType::Real || v.causality != md::Causality::Output) continue;
+    const double x = vars.get_real(v.value_reference);
+    if (!std::isfinite(x))
+      throw std::runtime_error("output '" + v.name + "' = " + std::to_string(x) + " is not finite");
+  }
+}
+
 void Instance::refresh_outputs() {
   if (!outputs_stale_) return;
   if (state_ == FmuState::InitializationMode || state_ == FmuState::StepComplete)
@@ -266,7 +289,12 @@ void Instance::get_string(const fmi2ValueReference vr[], std::size_t n, fmi2Stri
 
 void Instance::set_real(const fmi2ValueReference vr[], std::size_t n, const fmi2Real value[]) {
   FF_CHECK_ARRAYS(n, vr, value);
-  for (std::size_t i = 0; i < n; ++i) check_settable(variable(vr[i], md::VarType::Real));
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& v = variable(vr[i], md::VarType::Real);
+    check_settable(v);
+    const std::string problem = md::VariableTable::check_real(v, value[i]);
+    if (!problem.empty()) throw UsageError(problem);
+  }
   for (std::size_t i = 0; i < n; ++i) model_->variables().set_real(vr[i], value[i]);
   outputs_stale_ = n > 0 || outputs_stale_;
 }
@@ -278,6 +306,7 @@ void Instance::set_integer(const fmi2ValueReference vr[], std::size_t n,
     check_settable(v);
     if ((v.min && value[i] < *v.min) || (v.max && value[i] > *v.max))
       throw UsageError("'" + v.name + "' = " + std::to_string(value[i]) + " is out of its range");
+    if (v.type == md::VarType::Enumeration) check_enumeration(v, value[i]);
   }
   for (std::size_t i = 0; i < n; ++i) model_->variables().set_integer(vr[i], value[i]);
   outputs_stale_ = n > 0 || outputs_stale_;
@@ -299,27 +328,40 @@ void Instance::set_string(const fmi2ValueReference vr[], std::size_t n, const fm
   outputs_stale_ = n > 0 || outputs_stale_;
 }
 
-md::ByteWriter Instance::save_bytes() const {
-  md::ByteWriter out;
-  out.put(kStateMagic);
-  out.put(kStateVersion);
-  out.put_string(description_.guid);
-  out.put(static_cast<unsigned>(state_));
-  out.put(start_time_);
-  out.put(time_);
-  out.put(stop_time_defined_);
-  out.put(stop_time_);
-  out.put(first_step_size_);
-  out.put(outputs_stale_);
-  model_->variables().save(out);
+Instance::ParsedState Instance::current_state() const {
+  ParsedState p;
+  p.state = state_;
+  p.start_time = start_time_;
+  p.time = time_;
+  p.stop_time_defined = stop_time_defined_;
+  p.stop_time = stop_time_;
+  p.first_step_size = first_step_size_;
+  p.outputs_stale = outputs_stale_;
+  md::ByteWriter vars;
+  model_->variables().save(vars);
+  p.variables = vars.take();
   md::ByteWriter model_part;
   model_->save_state(model_part);
-  out.put_bytes(model_part.bytes());
-  return out;
+  p.model = model_part.take();
+  return p;
+}
+
+std::vector<char> Instance::save_bytes() const {
+  ParsedState p = current_state();
+  md::ByteWriter layer;
+  layer.reserve(64);  // also keeps GCC 12 from a false -Warray-bounds on the puts below
+  layer.put(static_cast<std::uint32_t>(p.state));
+  layer.put(p.start_time);
+  layer.put(p.time);
+  layer.put(p.stop_time_defined);
+  layer.put(p.stop_time);
+  layer.put(p.first_step_size);
+  layer.put(p.outputs_stale);
+  return frame_state(description_.guid, {layer.take(), std::move(p.variables), std::move(p.model)});
 }
 
 SavedState* Instance::get_fmu_state(SavedState* reuse) {
-  auto bytes = save_bytes().take();
+  auto bytes = save_bytes();
   if (reuse != nullptr) {
     reuse->bytes = std::move(bytes);
     return reuse;
@@ -327,33 +369,71 @@ SavedState* Instance::get_fmu_state(SavedState* reuse) {
   return new SavedState{std::move(bytes)};
 }
 
-void Instance::check_saved_state(const SavedState& s) const {
-  md::ByteReader in(s.bytes);
-  if (in.get<std::uint32_t>() != kStateMagic) throw UsageError("not a flexflight FMU state");
-  if (in.get<std::uint32_t>() != kStateVersion) throw UsageError("FMU state of another version");
-  if (in.get_string() != description_.guid)
-    throw UsageError("FMU state was saved by another model (GUID differs)");
+Instance::ParsedState Instance::parse_state(const SavedState& s) const {
+  ParsedState p;
+  try {
+    auto sections = unframe_state(s.bytes, description_.guid, 3);
+    md::ByteReader in(sections[0]);
+    const auto word = in.get<std::uint32_t>();
+    constexpr std::uint32_t kRestorable = (1u << 7) - 1;  // every state but Fatal
+    if (word == 0 || (word & (word - 1)) != 0 || (word & ~kRestorable) != 0)
+      throw std::runtime_error("FMU state holds an invalid state-machine word " +
+                               std::to_string(word));
+    p.state = static_cast<FmuState>(word);
+    p.start_time = in.get<double>();
+    p.time = in.get<double>();
+    p.stop_time_defined = in.get<bool>();
+    p.stop_time = in.get<double>();
+    p.first_step_size = in.get<double>();
+    p.outputs_stale = in.get<bool>();
+    in.expect_end("the FMU state's layer section");
+    if (!std::isfinite(p.start_time) || !std::isfinite(p.time) || p.time < p.start_time)
+      throw std::runtime_error("FMU state holds an invalid time");
+    if (p.stop_time_defined && !(p.stop_time >= p.time))
+      throw std::runtime_error("FMU state holds a stop time before its time");
+    if (!std::isfinite(p.first_step_size) || p.first_step_size < 0)
+      throw std::runtime_error("FMU state holds an invalid step size");
+    model_->variables().check_saved(md::ByteReader(sections[1]));
+    p.variables = std::move(sections[1]);
+    p.model = std::move(sections[2]);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  return p;
+}
+
+void Instance::check_saved_state(const SavedState& s) const { parse_state(s); }
+
+void Instance::apply_state(const ParsedState& p) {
+  md::ByteReader vars(p.variables);
+  model_->variables().restore(vars);
+  md::ByteReader model_in(p.model);
+  model_->restore_state(model_in);
+  model_in.expect_end("the FMU state's model section");
+  model_->clear_input_derivatives();
+  state_ = p.state;
+  start_time_ = p.start_time;
+  time_ = p.time;
+  stop_time_defined_ = p.stop_time_defined;
+  stop_time_ = p.stop_time;
+  first_step_size_ = p.first_step_size;
+  outputs_stale_ = p.outputs_stale;
 }
 
 void Instance::set_fmu_state(const SavedState& s) {
-  check_saved_state(s);
-  md::ByteReader in(s.bytes);
-  in.get<std::uint32_t>();
-  in.get<std::uint32_t>();
-  in.get_string();
-  const auto saved_state = static_cast<FmuState>(in.get<unsigned>());
-  start_time_ = in.get<double>();
-  time_ = in.get<double>();
-  stop_time_defined_ = in.get<bool>();
-  stop_time_ = in.get<double>();
-  first_step_size_ = in.get<double>();
-  outputs_stale_ = in.get<bool>();
-  model_->variables().restore(in);
-  const auto model_bytes = in.get_bytes();
-  md::ByteReader model_in(model_bytes);
-  model_->restore_state(model_in);
-  model_->clear_input_derivatives();
-  state_ = saved_state;
+  const ParsedState p = parse_state(s);  // everything checked before anything changes
+  const ParsedState before = current_state();
+  try {
+    apply_state(p);
+  } catch (...) {
+    // The model refused its part: all of it back as it was (or Error).
+    try {
+      apply_state(before);
+    } catch (...) {
+      state_ = FmuState::Error;
+    }
+    throw;
+  }
 }
 
 void Instance::directional_derivative(const fmi2ValueReference unknown[], std::size_t n_unknown,
@@ -377,7 +457,7 @@ void Instance::directional_derivative(const fmi2ValueReference unknown[], std::s
     return;
   }
   // Central difference along the seed, then everything put back as it was.
-  const md::ByteWriter saved = save_bytes();
+  const SavedState saved{save_bytes()};
   const double eps = 1e-6 * scale / seed;
   std::vector<double> base(n_known), plus(n_unknown);
   for (std::size_t j = 0; j < n_known; ++j) base[j] = vars.get_real(known[j]);
@@ -392,7 +472,7 @@ void Instance::directional_derivative(const fmi2ValueReference unknown[], std::s
   evaluate(+1.0, plus);
   evaluate(-1.0, minus);
   for (std::size_t i = 0; i < n_unknown; ++i) dv_unknown[i] = (plus[i] - minus[i]) / (2 * eps);
-  set_fmu_state(SavedState{saved.bytes()});
+  set_fmu_state(saved);
 }
 
 void Instance::set_input_derivatives(const fmi2ValueReference vr[], std::size_t n,
@@ -427,8 +507,11 @@ void Instance::get_output_derivatives(const fmi2ValueReference vr[], std::size_t
 void Instance::do_step(double t, double h) {
   if (!std::isfinite(h) || !(h > 0.0))
     throw UsageError("communicationStepSize must be > 0, got " + std::to_string(h));
+  if (!std::isfinite(t) || !std::isfinite(t + h))
+    throw UsageError("currentCommunicationPoint " + std::to_string(t) + " (+ step " +
+                     std::to_string(h) + ") is not finite");
   const double tol = 1e-9 * std::max(1.0, std::abs(time_));
-  if (std::abs(t - time_) > tol)
+  if (!(std::abs(t - time_) <= tol))
     throw UsageError("currentCommunicationPoint " + std::to_string(t) +
                      " differs from the FMU's time " + std::to_string(time_));
   if (stop_time_defined_ && t + h > stop_time_ + tol)
@@ -442,6 +525,7 @@ void Instance::do_step(double t, double h) {
   refresh_outputs();
   try {
     model_->do_step(time_, h);
+    check_outputs_finite();
   } catch (...) {
     model_->clear_input_derivatives();
     state_ = FmuState::Error;

@@ -54,6 +54,7 @@ class Instance final : public Logger {
   FmuState state() const { return state_; }
   void require_state(unsigned allowed_mask, const char* function) const;
   void enter_error_state() { state_ = FmuState::Error; }
+  void enter_fatal_state() { state_ = FmuState::Fatal; }
 
   void set_debug_logging(bool on, std::size_t n, const fmi2String categories[]);
   void setup_experiment(bool tolerance_defined, double tolerance, double start_time,
@@ -92,7 +93,20 @@ class Instance final : public Logger {
   const md::ScalarVariable& variable(fmi2ValueReference vr, md::VarType type) const;
   void check_settable(const md::ScalarVariable& v) const;
   void refresh_outputs();
-  md::ByteWriter save_bytes() const;
+  void check_enumeration(const md::ScalarVariable& v, int value) const;
+  // std::runtime_error naming the first non-finite Real output.
+  void check_outputs_finite() const;
+  // FMU state: the layer's fields, the variables and the model's own part.
+  struct ParsedState {
+    FmuState state = FmuState::Instantiated;
+    double start_time = 0.0, time = 0.0, stop_time = 0.0, first_step_size = 0.0;
+    bool stop_time_defined = false, outputs_stale = true;
+    std::vector<char> variables, model;
+  };
+  ParsedState current_state() const;
+  std::vector<char> save_bytes() const;
+  ParsedState parse_state(const SavedState& s) const;  // UsageError saying what is wrong
+  void apply_state(const ParsedState& p);
 
   fmi2CallbackFunctions callbacks_{};
   ModelContext context_;
@@ -109,6 +123,7 @@ class Instance final : public Logger {
   double stop_time_ = 0.0;
   double first_step_size_ = 0.0;
   bool outputs_stale_ = true;
+  bool outputs_always_finite_ = true;
 };
 
 }  // namespace ff::fmi

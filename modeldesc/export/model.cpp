@@ -1,31 +1,66 @@
 #include <flexflight/fmi2/description_builder.hpp>
 #include <flexflight/fmi2/model.hpp>
+#include <flexflight/modeldesc/file_limits.hpp>
 #include <flexflight/modeldesc/xml_writer.hpp>
 
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace ff::fmi {
+
+namespace {
+
+// A regular file within the size limit (file_limits.hpp), else
+// std::runtime_error naming the parameter's value.
+std::filesystem::path checked(const std::filesystem::path& p, const std::string& file) {
+  try {
+    md::require_regular_file(p);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("file '" + file + "': " + e.what());
+  }
+  return p;
+}
+
+bool present(const std::filesystem::path& p) {
+  std::error_code ec;  // a name too long or a folder without access: "not there"
+  return std::filesystem::exists(p, ec);
+}
+
+}  // namespace
 
 std::filesystem::path ModelContext::resolve(const std::string& file) const {
   if (file.empty()) throw std::runtime_error("an empty file name was given");
   const std::filesystem::path p(file);
   if (p.is_absolute()) {
-    if (!std::filesystem::exists(p)) throw std::runtime_error("file '" + file + "' does not exist");
-    return p;
+    if (!present(p)) throw std::runtime_error("file '" + file + "' does not exist");
+    return checked(p, file);
   }
   std::string looked;
   if (!resources.empty()) {
     const auto in_resources = resources / p;
-    if (std::filesystem::exists(in_resources)) return in_resources;
+    if (present(in_resources)) return checked(in_resources, file);
     looked = resources.string() + ", ";
   }
   const auto in_cwd = std::filesystem::current_path() / p;
-  if (std::filesystem::exists(in_cwd)) return in_cwd;
+  if (present(in_cwd)) return checked(in_cwd, file);
   looked += std::filesystem::current_path().string();
   throw std::runtime_error("file '" + file + "' is in none of: " + looked);
+}
+
+void ModelContext::check_output_path(const std::string& parameter, const std::string& value) {
+  if (const char* allow = std::getenv("FF_ALLOW_OUTPUT_ANYWHERE");
+      allow && std::string(allow) == "1")
+    return;
+  const std::filesystem::path p(value);
+  bool escapes = value.empty() || p.is_absolute();
+  for (const auto& part : p) escapes = escapes || part == "..";
+  if (escapes)
+    throw std::invalid_argument(parameter + " = '" + value +
+                                "' is not a relative path inside the working folder (allow it "
+                                "with flexflight run --allow-output-anywhere)");
 }
 
 double Model::output_derivative(md::ValueReference vr, int order) const {

@@ -2,6 +2,8 @@
 #include <flexflight/modeldesc/variable_table.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace ff::md {
@@ -226,9 +228,74 @@ void VariableTable::save(ByteWriter& out) const {
   }
 }
 
-void VariableTable::restore(ByteReader& in) {
+namespace {
+std::string number_text(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+std::string range_text(const ScalarVariable& v) {
+  return "[" + (v.min ? number_text(*v.min) : std::string("-inf")) + ", " +
+         (v.max ? number_text(*v.max) : std::string("inf")) + "]";
+}
+}  // namespace
+
+std::string VariableTable::check_real(const ScalarVariable& v, double x) {
+  const bool bounded = v.causality == Causality::Parameter || v.causality == Causality::Input;
+  if (!bounded) return {};
+  std::ostringstream o;
+  o << "'" << v.name << "' = " << x;
+  if (!std::isfinite(x)) return o.str() + " is not finite";
+  o << " is ";
+  if (v.min && x < *v.min) return o.str() + "below its minimum " + number_text(*v.min);
+  if (v.max && x > *v.max) return o.str() + "above its maximum " + number_text(*v.max);
+  return {};
+}
+
+void VariableTable::check_saved(ByteReader in) const {
   if (in.get<std::uint64_t>() != entries_.size())
     throw std::runtime_error("FMU state was saved by a model with other variables");
+  for (const Entry& e : entries_) {
+    const ScalarVariable& v = e.var;
+    std::string problem;
+    switch (v.type) {
+      case VarType::Real:
+        problem = check_real(v, in.get<double>());
+        break;
+      case VarType::Integer: {
+        const int x = in.get<int>();
+        if ((v.min && x < *v.min) || (v.max && x > *v.max))
+          problem = "'" + v.name + "' = " + std::to_string(x) + " is outside " + range_text(v);
+        break;
+      }
+      case VarType::Enumeration: {
+        const int x = in.get<int>();
+        const auto type = std::find_if(types_.begin(), types_.end(), [&](const SimpleType& t) {
+          return t.name == v.declared_type;
+        });
+        const bool known =
+            type == types_.end() ||
+            std::any_of(type->items.begin(), type->items.end(),
+                        [&](const EnumerationItem& item) { return item.value == x; });
+        if (!known)
+          problem = "'" + v.name + "' = " + std::to_string(x) + " is no item of " + v.declared_type;
+        break;
+      }
+      case VarType::Boolean:
+        in.get<bool>();
+        break;
+      case VarType::String:
+        in.get_string();
+        break;
+    }
+    if (!problem.empty()) throw std::runtime_error("FMU state: " + problem);
+  }
+  in.expect_end("the FMU state's variable section");
+}
+
+void VariableTable::restore(ByteReader& in) {
+  check_saved(in);  // all of it before anything is written
+  in.get<std::uint64_t>();
   for (Entry& e : entries_) {
     switch (e.var.type) {
       case VarType::Real:

@@ -1,3 +1,4 @@
+#include <flexflight/modeldesc/file_limits.hpp>
 #include <flexflight/modeldesc/xml_reader.hpp>
 
 #include <pugixml.hpp>
@@ -7,13 +8,17 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 namespace ff::md {
 namespace {
 
 class Parser {
  public:
-  Parser(const std::string& text, std::string origin) : text_(text), origin_(std::move(origin)) {}
+  Parser(const std::string& text, std::string origin) : text_(text), origin_(std::move(origin)) {
+    for (std::size_t i = 0; i < text_.size(); ++i)
+      if (text_[i] == '\n') newlines_.push_back(i);
+  }
 
   ModelDescription parse() {
     pugi::xml_document doc;
@@ -55,7 +60,14 @@ class Parser {
     }
     auto vars = root.child("ModelVariables");
     if (!vars) fail(root, "<ModelVariables> is missing");
-    for (auto sv : vars.children("ScalarVariable")) md.variables.push_back(variable(sv));
+    std::unordered_set<std::string> names;
+    for (auto sv : vars.children("ScalarVariable")) {
+      md.variables.push_back(variable(sv));
+      const ScalarVariable& v = md.variables.back();
+      if (!names.insert(v.name).second)  // FMI 2.0 2.2.7: names are unique
+        throw DescriptionError(where_line(v.source_line) + "variable name '" + v.name +
+                               "' is used twice");
+    }
     auto ms = root.child("ModelStructure");
     if (!ms) fail(root, "<ModelStructure> is missing");
     md.structure.outputs = unknowns(ms.child("Outputs"), md.variables.size());
@@ -69,18 +81,17 @@ class Parser {
   }
 
  private:
-  std::string where(std::size_t offset) const {
-    const auto end = text_.begin() + static_cast<std::ptrdiff_t>(std::min(offset, text_.size()));
-    const auto line = 1 + std::count(text_.begin(), end, '\n');
-    return where_line(static_cast<int>(line));
+  // Line numbers by binary search in the newline offsets: reading stays
+  // linear in the file's size (counting from the start each time did not).
+  int line_at(std::size_t offset) const {
+    const auto before = std::lower_bound(newlines_.begin(), newlines_.end(), offset);
+    return static_cast<int>(1 + (before - newlines_.begin()));
   }
+  std::string where(std::size_t offset) const { return where_line(line_at(offset)); }
   std::string where_line(int line) const { return origin_ + ":" + std::to_string(line) + ": "; }
   int line_of(pugi::xml_node n) const {
     const auto off = n.offset_debug();
-    if (off < 0) return 0;
-    const auto end =
-        text_.begin() + std::min<std::ptrdiff_t>(off, static_cast<std::ptrdiff_t>(text_.size()));
-    return static_cast<int>(1 + std::count(text_.begin(), end, '\n'));
+    return off < 0 ? 0 : line_at(static_cast<std::size_t>(off));
   }
   [[noreturn]] void fail(pugi::xml_node n, const std::string& msg) const {
     throw DescriptionError(where_line(line_of(n)) + "<" + n.name() + ">: " + msg);
@@ -306,6 +317,7 @@ class Parser {
 
   const std::string& text_;
   std::string origin_;
+  std::vector<std::size_t> newlines_;  // offset of every '\n' in text_
 };
 
 }  // namespace
@@ -315,6 +327,11 @@ ModelDescription parse_model_description(const std::string& xml, const std::stri
 }
 
 ModelDescription read_model_description(const std::filesystem::path& file) {
+  try {
+    require_regular_file(file);
+  } catch (const std::runtime_error& e) {
+    throw DescriptionError(std::string(e.what()) + " (the model description)");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw DescriptionError(file.string() + ": cannot open the model description");
   std::ostringstream buf;

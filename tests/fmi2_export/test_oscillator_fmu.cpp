@@ -160,18 +160,17 @@ TEST(OscillatorFmu, CorruptSerializedStateIsRefused) {
   std::vector<char> junk(40, 'x');
   EXPECT_THROW(inst.deserialize_state(junk), ff::master::FmuCallError);
   EXPECT_TRUE(log.contains("not a flexflight FMU state"));
-  // Truncated real state.
+  // Truncated real state: refused already by fmi2DeSerializeFMUstate, which
+  // checks the whole state (header sizes, checksum, every section).
   inst.setup_experiment(0.0);
   inst.enter_initialization_mode();
   inst.exit_initialization_mode();
   fmi2FMUstate s = inst.get_state();
   auto bytes = inst.serialize_state(s);
   bytes.resize(bytes.size() / 2);
-  fmi2FMUstate t = inst.deserialize_state(bytes);  // header is intact
-  EXPECT_THROW(inst.set_state(t), ff::master::FmuCallError);
-  EXPECT_TRUE(log.contains("truncated"));
+  EXPECT_THROW(inst.deserialize_state(bytes), ff::master::FmuCallError);
+  EXPECT_TRUE(log.contains("payload bytes"));
   inst.free_state(s);
-  inst.free_state(t);
 }
 
 TEST(OscillatorFmu, OutputAndDirectionalDerivatives) {

@@ -8,6 +8,7 @@
 
 #include <cstdarg>
 #include <functional>
+#include <limits>
 
 using ff::master::ImportedFmu;
 
@@ -200,8 +201,17 @@ std::vector<Sequence> sequences() {
         }},
        true,
        "is not an input"},
-      {"bad parameter at exitInitializationMode",
-       {set_real("m", -1.0), enter, exit_},
+      {"parameter below its declared minimum",
+       {set_real("m", -1.0)},
+       true,
+       "'m' = -1 is below its minimum 0"},
+      {"input that is not finite",
+       {setup, enter, exit_, set_real("F", std::numeric_limits<double>::infinity())},
+       true,
+       "'F' = inf is not finite"},
+      {"bad parameter at exitInitializationMode",  // within the declared range, refused by the
+                                                   // model
+       {set_real("m", 0.0), enter, exit_},
        true,
        "m must be > 0"},
   };

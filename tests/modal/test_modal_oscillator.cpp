@@ -96,3 +96,28 @@ TEST(ModalOscillator, CriticallyAndOverDampedStepResponses) {
   EXPECT_THROW(ModalOscillator(1.0, -0.1, 1.0), std::invalid_argument);
   EXPECT_THROW(ModalOscillator(1.0, 0.1, 0.0), std::invalid_argument);
 }
+
+// Strongly over-damped (mu h = 8e5, far beyond cosh's overflow at ~710): the
+// free decay against the two-exponential closed form in long double,
+// e(t) = A exp(l1 t) + B exp(l2 t), l1,2 = -sigma +- mu. Before the fix the
+// step formed cosh(mu h) * exp(-sigma h) = inf * 0 = NaN.
+TEST(ModalOscillator, StronglyOverDampedModeStaysFiniteAndExact) {
+  const long double w = 1.0L, zeta = 1000.0L, h = 800.0L, q0 = 0.3L, qdot0 = -0.002L;
+  const ModalOscillator osc(static_cast<double>(w), static_cast<double>(zeta), 2.0);
+  const ModalState s = osc.step({static_cast<double>(q0), static_cast<double>(qdot0)}, 0.0, 0.0,
+                                static_cast<double>(h));
+  const long double mu = w * std::sqrt(zeta * zeta - 1.0L);
+  const long double l1 = -zeta * w + mu, l2 = -zeta * w - mu;
+  const long double A = (qdot0 - l2 * q0) / (l1 - l2), B = (l1 * q0 - qdot0) / (l1 - l2);
+  const long double q_ref = A * std::exp(l1 * h) + B * std::exp(l2 * h);
+  const long double qdot_ref = A * l1 * std::exp(l1 * h) + B * l2 * std::exp(l2 * h);
+  ASSERT_TRUE(std::isfinite(s.q) && std::isfinite(s.qdot)) << s.q << " " << s.qdot;
+  std::printf("[measured] over-damped mode, mu h = 8e5: q %.12e (reference %.12Le)\n", s.q, q_ref);
+  EXPECT_NEAR(s.q, static_cast<double>(q_ref), 1e-9 * std::abs(static_cast<double>(q_ref)));
+  EXPECT_NEAR(s.qdot, static_cast<double>(qdot_ref),
+              1e-9 * std::abs(static_cast<double>(qdot_ref)));
+  // And with a force and an enormous damping ratio (zeta^2 would overflow).
+  const ModalOscillator stiff(3.0, 1e200, 1.0);
+  const ModalState t = stiff.step({1.0, 1.0}, 5.0, 1.0, 0.5);
+  EXPECT_TRUE(std::isfinite(t.q) && std::isfinite(t.qdot)) << t.q << " " << t.qdot;
+}

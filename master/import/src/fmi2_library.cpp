@@ -7,7 +7,11 @@ namespace ff::master {
 Fmi2Library::Fmi2Library(const std::filesystem::path& shared_library) : path_(shared_library) {
   if (!std::filesystem::exists(path_))
     throw ImportError("FMU binary " + path_.string() + " does not exist");
+#ifdef FF_KEEP_FMUS_LOADED
+  handle_ = dlopen(path_.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);  // sanitized build
+#else
   handle_ = dlopen(path_.c_str(), RTLD_NOW | RTLD_LOCAL);
+#endif
   if (handle_ == nullptr) {
     const char* why = dlerror();
     throw ImportError("cannot load " + path_.string() + ": " +

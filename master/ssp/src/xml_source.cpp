@@ -1,13 +1,21 @@
 #include "xml_source.hpp"
 
+#include <flexflight/modeldesc/file_limits.hpp>
+
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 namespace ff::ssp::detail {
 
 XmlSource::XmlSource(const std::filesystem::path& file) : file_(file) {
+  try {
+    md::require_regular_file(file);
+  } catch (const std::runtime_error& e) {
+    throw SspError(e.what());
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw SspError(file.string() + ": cannot read the file (does it exist?)");
   std::ostringstream buf;
@@ -51,6 +59,9 @@ std::optional<double> XmlSource::real(const pugi::xml_node& node, const char* at
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || end != s.data() + s.size() || s.empty())
     fail(node, "element " + local_name(node) + ": " + attribute + "=\"" + s + "\" is not a number");
+  if (!std::isfinite(v))  // NaN and Inf parse, but no factor, offset or value may be one
+    fail(node, "element " + local_name(node) + ": " + attribute + "=\"" + s +
+                   "\" is not a finite number");
   return v;
 }
 

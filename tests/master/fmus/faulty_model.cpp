@@ -31,6 +31,7 @@ class Faulty final : public fmi::Model {
     i.description = "Fault injection on demand (test FMU)";
     i.version = "1.0";
     i.default_experiment = {0.0, 1.0, std::nullopt, 0.1};
+    i.outputs_always_finite = false;  // fault = 2 must reach the master as fmi2OK
     return i;
   }
   void setup_experiment(double start, std::optional<double>, std::optional<double>) override {

@@ -41,6 +41,10 @@ struct ModelInfo {
   md::CoSimulationCapabilities capabilities;  // model_identifier is filled in from above
   md::DefaultExperiment default_experiment;
   std::vector<md::LogCategory> extra_log_categories;
+  // The layer turns a non-finite Real output after exitInitializationMode or
+  // doStep into fmi2Error naming it. Only a test FMU that models a faulty
+  // third-party FMU (NaN outputs with fmi2OK) turns this off.
+  bool outputs_always_finite = true;
 };
 
 // What an instance knows about where it runs.
@@ -51,8 +55,16 @@ struct ModelContext {
 
   // A file parameter: absolute paths as they are, relative ones against
   // resources/ first, then the working directory. Throws std::runtime_error
-  // naming the file and the places looked in when it is in none of them.
+  // naming the file and the places looked in when it is in none of them, and
+  // when it is not a regular file or is larger than 64 MiB (the environment
+  // variable FF_MAX_FILE_BYTES sets another limit).
   std::filesystem::path resolve(const std::string& file) const;
+
+  // An output path (or path prefix) from a parameter must stay inside the
+  // run's working folder: relative, without "..". std::invalid_argument
+  // naming the parameter otherwise, unless the environment variable
+  // FF_ALLOW_OUTPUT_ANYWHERE is 1 (`flexflight run --allow-output-anywhere`).
+  static void check_output_path(const std::string& parameter, const std::string& value);
 };
 
 class Model {

@@ -90,9 +90,17 @@ class VariableTable {
   void set_boolean(ValueReference vr, bool v);
   void set_string(ValueReference vr, const std::string& v);
 
-  // All bound storage, in registration order (FMU state).
+  // All bound storage, in registration order (FMU state). restore checks
+  // the whole section first (check_saved) and throws std::runtime_error
+  // naming the variable, writing nothing, when it is not a valid state.
   void save(ByteWriter& out) const;
   void restore(ByteReader& in);
+  // The section must end where the reader ends; Reals of parameters and
+  // inputs pass check_real, Integers their range, Enumerations their items.
+  void check_saved(ByteReader in) const;
+  // "" when x is acceptable for v, else why not, naming v: a parameter or an
+  // input must be finite and within its declared min/max.
+  static std::string check_real(const ScalarVariable& v, double x);
 
   // ModelVariables, units, types and ModelStructure for the description.
   void describe(ModelDescription& md) const;

@@ -19,9 +19,11 @@ class TemporaryDirectory {
   std::filesystem::path path_;
 };
 
-// Extracts every entry of a zip archive below `destination`; an entry that
-// would land outside it (absolute, or with "..") is refused. Throws
-// ImportError naming the archive and entry.
+// Extracts every entry of a zip archive below `destination`. Refused with
+// ImportError naming the archive and entry: an entry that would land outside
+// (absolute, or with ".."), a symbolic link, a name given twice, a file and a
+// folder of the same name, an entry larger than md::max_file_bytes() or all
+// of them together larger than 8 times that (file_limits.hpp).
 void extract_zip(const std::filesystem::path& archive, const std::filesystem::path& destination);
 
 }  // namespace ff::master
