@@ -17,6 +17,9 @@ function(ff_set_test_properties name timeout labels environment)
   if(NOT timeout)
     set(timeout 120)
   endif()
+  if(FF_SANITIZE)  # the sanitized build runs 15-25 times slower
+    math(EXPR timeout "${timeout} * 25")
+  endif()
   set_tests_properties(${name} PROPERTIES
     LABELS "${labels}"
     TIMEOUT ${timeout}

@@ -10,6 +10,12 @@ add_library(ff_fmu_import STATIC
 target_include_directories(ff_fmu_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/import/include)
 target_link_libraries(ff_fmu_import PUBLIC ff_modeldesc PRIVATE PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
 ff_target_warnings(ff_fmu_import)
+if(FF_SANITIZE)
+  # FMUs stay mapped after dlclose (RTLD_NODELETE): LeakSanitizer then sees the
+  # emergency exception pool of each FMU's static libstdc++ as reachable, and
+  # symbolizes FMU frames at exit.
+  target_compile_definitions(ff_fmu_import PRIVATE FF_KEEP_FMUS_LOADED=1)
+endif()
 
 # SSP 1.0: .ssd, .ssv, .ssp.
 add_library(ff_ssp STATIC

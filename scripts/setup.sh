@@ -9,6 +9,8 @@
 #   scripts/setup.sh long       the long validation runs (CTest label "long")
 #   scripts/setup.sh bench      the benchmarks (bench/*/bench_*), minutes
 #   scripts/setup.sh cfd-bench  the CFD benchmark against OpenFOAM's rhoCentralFoam, up to an hour
+#   scripts/setup.sh fuzz       random fmi2 call sequences per shipped FMU (FF_FUZZ_SEQUENCES, 1e5)
+#   scripts/setup.sh sanitize   ASan + UBSan build (build-sanitize/), labels unit, fmu, integration
 #
 # Environment: FF_BUILD_DIR (default: build/ in the project), FF_JOBS (default: nproc).
 set -euo pipefail
@@ -82,8 +84,35 @@ case "$job" in
   cfd-bench)
     cmake --build "$build" --target cfd_benchmark
     ;;
+  fuzz)
+    # Seeded random fmi2 call sequences, each in a forked child (crash = signal,
+    # hang = alarm); exits non-zero on any crash, hang or oracle violation.
+    sequences="${FF_FUZZ_SEQUENCES:-100000}"
+    status=0
+    for fmu in RigidBody Flow Modal; do
+      "$build/tests/fuzz/flexflight-fuzz" "$build/fmus/$fmu.fmu" --sequences "$sequences" \
+        --seed 2026 --alarm 60 || status=1
+    done
+    exit "$status"
+    ;;
+  sanitize)
+    # AddressSanitizer + UndefinedBehaviorSanitizer build in its own folder
+    # (FF_SANITIZE: the sanitizer-only false warnings off, FMUs kept loaded,
+    # CTest timeouts x25), then the unit, fmu and integration labels.
+    san="${FF_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+    flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+    if [ ! -f "$san/CMakeCache.txt" ]; then
+      cmake -S "$root" -B "$san" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFF_SANITIZE=ON \
+        -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
+        -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+        -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
+    fi
+    cmake --build "$san" -j "$jobs"
+    ASAN_OPTIONS="detect_leaks=1:halt_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+      ctest --test-dir "$san" -L 'unit|fmu|integration' -LE long --output-on-failure -j "$jobs"
+    ;;
   *)
-    echo "usage: $0 run|test|build|long|bench|cfd-bench" >&2
+    echo "usage: $0 run|test|build|long|bench|cfd-bench|fuzz|sanitize" >&2
     exit 2
     ;;
 esac
