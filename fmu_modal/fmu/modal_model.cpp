@@ -184,7 +184,9 @@ void ModalModel::do_step(double /*t*/, double h) {
 
 void ModalModel::save_state(md::ByteWriter& out) const {
   out.put(in_initialization_);
-  out.put(loaded_.has_value());
+  // Configured from exactly these parameters (in initialization mode they may
+  // have changed since the last configure()).
+  out.put(loaded_.has_value() && *loaded_ == key());
 }
 
 void ModalModel::restore_state(md::ByteReader& in) {

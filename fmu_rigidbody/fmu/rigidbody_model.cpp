@@ -297,7 +297,9 @@ void RigidBodyModel::do_step(double /*t*/, double h) {
 
 void RigidBodyModel::save_state(md::ByteWriter& out) const {
   out.put(in_initialization_);
-  out.put(propagator_ != nullptr);
+  // Configured after exitInitializationMode, whose parameters are then fixed
+  // (in initialization mode they may have changed since the last configure()).
+  out.put(propagator_ != nullptr && !in_initialization_);
 }
 
 void RigidBodyModel::restore_state(md::ByteReader& in) {
