@@ -23,3 +23,7 @@ ff_add_gtest(test_fmu_state_integrity
   LIBRARIES ff_fmu_testing ff_modeldesc ZLIB::ZLIB LABELS fmu TIMEOUT 60)
 target_include_directories(test_fmu_state_integrity PRIVATE ${PROJECT_SOURCE_DIR}/modeldesc/export)
 add_dependencies(test_fmu_state_integrity Oscillator_fmu Fatal_fmu Flow_fmu RigidBody_fmu Modal_fmu)
+
+ff_add_gtest(test_bounded_work SOURCES test_bounded_work.cpp
+  LIBRARIES ff_fmu_testing LABELS fmu TIMEOUT 60)
+add_dependencies(test_bounded_work Flow_fmu RigidBody_fmu Modal_fmu)

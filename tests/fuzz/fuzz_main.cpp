@@ -25,6 +25,10 @@
 
 namespace {
 
+// SIGINT/SIGTERM: start no more sequences, report what ran.
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_stop(int) { g_stop = 1; }
+
 constexpr int kMaxJobs = 16;
 
 struct Shared {
@@ -159,7 +163,10 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < slots.size(); ++k)
         if (slots[k].pid == pid) finish(k, status);
     };
-    for (long i = o.first; i < o.first + o.sequences; ++i) {
+    std::signal(SIGINT, on_stop);
+    std::signal(SIGTERM, on_stop);
+    long launched = 0;
+    for (long i = o.first; i < o.first + o.sequences && g_stop == 0; ++i, ++launched) {
       std::size_t k = 0;
       for (;;) {  // a free slot, waiting for a child to end when there is none
         while (k < slots.size() && slots[k].pid != 0) ++k;
@@ -173,6 +180,8 @@ int main(int argc, char** argv) {
       const pid_t pid = fork();
       if (pid < 0) throw std::runtime_error("fork failed");
       if (pid == 0) {
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
         alarm(o.alarm_s);
         int code = 0;
         ff::fuzz::Tally local;
@@ -190,8 +199,9 @@ int main(int argc, char** argv) {
         _exit(code);
       }
       slots[k].pid = pid;
-      if (!o.quiet && (i + 1 - o.first) % 10000 == 0)
-        std::printf("... %ld sequences\n", i + 1 - o.first);
+      if (!o.quiet && (i + 1 - o.first) % 2000 == 0)
+        std::printf("... %ld sequences, %.0f s\n", i + 1 - o.first,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     while (std::any_of(slots.begin(), slots.end(), [](const Running& r) { return r.pid != 0; }))
       wait_one();
@@ -204,7 +214,7 @@ int main(int argc, char** argv) {
         "s)\n"
         "  crashes %ld, hangs %ld, fmi2OK where an error is required %llu, partial restores "
         "%llu, non-finite outputs %llu\n",
-        fmu.description().model_name.c_str(), o.sequences,
+        fmu.description().model_name.c_str(), launched,
         static_cast<unsigned long long>(t.sequences), static_cast<unsigned long long>(t.calls),
         static_cast<unsigned long long>(t.ok), static_cast<unsigned long long>(t.refused),
         static_cast<unsigned long long>(t.fatal), static_cast<unsigned long long>(t.steps_ok),
@@ -212,6 +222,8 @@ int main(int argc, char** argv) {
         crashes, hangs, static_cast<unsigned long long>(t.ok_where_error_required),
         static_cast<unsigned long long>(t.partial_restores),
         static_cast<unsigned long long>(t.non_finite_outputs));
+    if (g_stop != 0)
+      std::printf("  stopped by a signal after %ld of %ld sequences\n", launched, o.sequences);
     munmap(mem, sizeof(Shared));
     return crashes + hangs + violations == 0 ? 0 : 1;
   } catch (const std::exception& e) {

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <csignal>
 #include <cstdlib>
 #include <functional>
 #include <regex>
@@ -507,4 +511,37 @@ TEST(MalformedInput, CorpusHasAtLeastSixtyDistinctCases) {
               cases().size(), messages.size());
   EXPECT_GE(cases().size(), 60u);
   EXPECT_EQ(messages.size(), cases().size());
+}
+
+// SIGTERM stops a run like Ctrl-C: rows kept, exit 130, temporary folders
+// (the unpacked FMUs) removed. Before, SIGTERM killed it and left them.
+TEST(Signals, SigtermRemovesTheTemporaryFolders) {
+  master::TemporaryDirectory dir("ff-test-sigterm");
+  for (const char* name : {"Gain", "Mass"})
+    fs::create_symlink(tst::fmu_path(name), dir.path() / (std::string(name) + ".fmu"));
+  const auto args = run_ssd(dir.path(), elements(tst::component_xml("g", "Gain.fmu", {}) +
+                                                 tst::component_xml("m", "Mass.fmu", {})));
+  const fs::path tmp = dir.path() / "tmp", csv = dir.path() / "out.csv";
+  fs::create_directory(tmp);
+  const std::string bin = std::string(std::getenv("FF_BINARY_DIR")) + "/master/flexflight";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::setenv("TMPDIR", tmp.c_str(), 1);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(bin.c_str(), bin.c_str(), "run", args[0].c_str(), "--stop", "1e9", "--step", "1e-3",
+            "--no-progress", "-o", csv.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  for (int i = 0; i < 200 && !(fs::exists(csv) && fs::file_size(csv) > 1000); ++i)
+    ::usleep(50'000);  // until the run is under way
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  for (const auto& left : fs::directory_iterator(tmp))
+    ADD_FAILURE() << "temporary folder left behind: " << left.path();
 }
