@@ -20,10 +20,12 @@ set_target_properties(ff_fmi2_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISI
 ff_target_warnings(ff_fmi2_model)
 
 # The fmi2 C functions; an object library so every function lands in the FMU.
-find_package(ZLIB REQUIRED)  # CRC-32 of the FMU states (zlib1g-dev, via libzip-dev)
+# CRC-32 of the FMU states: zlib (zlib1g-dev, via libzip-dev), linked statically so
+# that an FMU needs nothing but libc (test_fmu_schema checks).
+find_library(FF_ZLIB_STATIC NAMES libz.a REQUIRED)
 add_library(ff_fmi2_export OBJECT export/instance.cpp export/state_frame.cpp
   export/fmi2_functions.cpp)
-target_link_libraries(ff_fmi2_export PUBLIC ff_fmi2_model ZLIB::ZLIB)
+target_link_libraries(ff_fmi2_export PUBLIC ff_fmi2_model ${FF_ZLIB_STATIC})
 set_target_properties(ff_fmi2_export PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 ff_target_warnings(ff_fmi2_export)
 

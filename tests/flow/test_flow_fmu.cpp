@@ -151,9 +151,11 @@ TEST(FlowFmu, RefusesNonFiniteInputsAtAStep) {
   FmuInstance inst(flow(), "flow", log.sink());
   fly_state(inst);
   initialize(inst);
-  inst.set_real("omega_B[2]", std::nan(""));
-  EXPECT_THROW(inst.do_step(0.0, 1e-4), FmuCallError);
-  EXPECT_TRUE(log.contains("omega_B[2]"));
+  // Refused by fmi2SetReal already (the export layer takes no non-finite input); the step
+  // then runs with the value before.
+  EXPECT_THROW(inst.set_real("omega_B[2]", std::nan("")), FmuCallError);
+  EXPECT_TRUE(log.contains("'omega_B[2]' = nan is not finite"));
+  EXPECT_EQ(inst.do_step(0.0, 1e-4), fmi2OK);
 }
 
 TEST(FlowFmu, StateRoundTrip) {

@@ -185,7 +185,9 @@ const std::vector<Case>& cases() {
       {"SsvValueRejectedAtInitialization",
        ssd_with_ssv(
            elements(binding("m", "p.ssv")),
-           ssv_text("    <ssv:Parameter name=\"m\"><ssv:Real value=\"-1\"/></ssv:Parameter>\n")),
+           // 0 is within m's declared range [0, inf) (-1 is refused by fmi2SetReal now): the
+           // model refuses it at initialization.
+           ssv_text("    <ssv:Parameter name=\"m\"><ssv:Real value=\"0\"/></ssv:Parameter>\n")),
        kRunFailed,
        {"initialization failed: fmi2ExitInitializationMode of 'm' returned Error \\(FMU: .*m must "
         "be > 0\\)"}},

@@ -303,19 +303,18 @@ TEST(ModalFmu, RefusesBadParametersAndInputs) {
     ff::testing::LogCapture log;
     FmuInstance inst(modal_fmu(), "damping", log.sink(), true);
     inst.set_boolean(inst.vr("file_damping"), false);
-    inst.set_real("damping_ratio[3]", -0.5);
-    inst.setup_experiment(0.0);
-    inst.enter_initialization_mode();
-    EXPECT_THROW(inst.exit_initialization_mode(), FmuCallError);
-    EXPECT_TRUE(log.contains("damping_ratio[3]"));
+    // Below the declared minimum 0: refused by fmi2SetReal already.
+    EXPECT_THROW(inst.set_real("damping_ratio[3]", -0.5), FmuCallError);
+    EXPECT_TRUE(log.contains("'damping_ratio[3]' = -0.5 is below its minimum 0"));
   }
   {
     ff::testing::LogCapture log;
     FmuInstance inst(modal_fmu(), "nan", log.sink(), true);
     initialize(inst);
     inst.do_step(0.0, 1e-3);
-    inst.set_real("modal.Q[5]", std::numeric_limits<double>::quiet_NaN());
-    EXPECT_THROW(inst.do_step(1e-3, 1e-3), FmuCallError);
-    EXPECT_TRUE(log.contains("modal.Q[5]"));
+    EXPECT_THROW(inst.set_real("modal.Q[5]", std::numeric_limits<double>::quiet_NaN()),
+                 FmuCallError);
+    EXPECT_TRUE(log.contains("'modal.Q[5]' = nan is not finite"));
+    EXPECT_EQ(inst.do_step(1e-3, 1e-3), fmi2OK);
   }
 }

@@ -110,7 +110,7 @@ TEST(RigidBodyFmu, OutputsFollowParametersDuringInitialization) {
   inst.set_real("euler0[2]", 0.25);
   EXPECT_EQ(inst.get_real("r_I[1]"), 5.0);
   EXPECT_NEAR(inst.get_real("euler[2]"), 0.25, 1e-15);
-  inst.set_real("mass", -1.0);  // invalid for now: outputs still answer
+  inst.set_real("mass", 0.0);  // invalid for now (mass > 0): outputs still answer
   EXPECT_EQ(inst.get_real("r_I[1]"), 5.0);
   inst.set_real("mass", 2.0);
   inst.exit_initialization_mode();
@@ -275,18 +275,26 @@ struct Refusal {
   const char* parameter;
   double value;
   const char* message;
+  bool by_set_real;  // outside the declared range or not finite: fmi2SetReal refuses it
 };
 
 TEST(RigidBodyFmu, RefusesBadParametersWithAMessage) {
-  const Refusal cases[] = {{"mass", 0.0, "mass"},
-                           {"mass", -2.0, "mass"},
-                           {"Ixy", 5.0, "not positive definite"},
-                           {"Izz", -1.0, "not positive definite"},
-                           {"rtol", 0.0, "rtol"},
-                           {"v_I0[2]", std::numeric_limits<double>::quiet_NaN(), "v_I0[2]"}};
+  const Refusal cases[] = {
+      {"mass", 0.0, "mass", false},
+      {"mass", -2.0, "'mass' = -2 is below its minimum 0", true},
+      {"Ixy", 5.0, "not positive definite", false},
+      {"Izz", -1.0, "'Izz' = -1 is below its minimum 0", true},
+      {"rtol", 0.0, "rtol", false},
+      {"v_I0[2]", std::numeric_limits<double>::quiet_NaN(), "'v_I0[2]' = nan is not finite", true}};
   for (const auto& c : cases) {
     ff::testing::LogCapture log;
     FmuInstance inst(rigidbody(), "refuse", log.sink(), true);
+    if (c.by_set_real) {
+      EXPECT_THROW(inst.set_real(c.parameter, c.value), FmuCallError) << c.parameter;
+      EXPECT_TRUE(log.contains(c.message))
+          << c.parameter << ": no log message with '" << c.message << "'";
+      continue;
+    }
     inst.set_real(c.parameter, c.value);
     inst.setup_experiment(0.0);
     inst.enter_initialization_mode();
@@ -301,9 +309,10 @@ TEST(RigidBodyFmu, RefusesNanInputsWithAMessage) {
   FmuInstance inst(rigidbody(), "nan_input", log.sink(), true);
   initialize(inst);
   inst.do_step(0.0, 0.01);
-  inst.set_real("F_B[2]", std::numeric_limits<double>::quiet_NaN());
-  EXPECT_THROW(inst.do_step(0.01, 0.01), FmuCallError);
-  EXPECT_TRUE(log.contains("F_B[2]"));
+  // Refused by fmi2SetReal already; the step runs with the value before.
+  EXPECT_THROW(inst.set_real("F_B[2]", std::numeric_limits<double>::quiet_NaN()), FmuCallError);
+  EXPECT_TRUE(log.contains("'F_B[2]' = nan is not finite"));
+  EXPECT_EQ(inst.do_step(0.01, 0.01), fmi2OK);
 }
 
 }  // namespace

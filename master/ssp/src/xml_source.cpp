@@ -11,6 +11,9 @@
 namespace ff::ssp::detail {
 
 XmlSource::XmlSource(const std::filesystem::path& file) : file_(file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
+    throw SspError(file.string() + ": cannot read the file (does it exist?)");
   try {
     md::require_regular_file(file);
   } catch (const std::runtime_error& e) {
