@@ -40,8 +40,9 @@ log="$build/lint-clang-tidy.log"
 run-clang-tidy -p "$build" -j "$jobs" -quiet -extra-arg=-w "$tus" \
   >"$log" 2>&1 || true
 # A diagnostic line is "file:line:col: warning|error: ..."; keep one of each (headers repeat).
-diagnostics=$(sed 's/\x1b\[[0-9;]*m//g' "$log" | grep -E '^/[^:]+:[0-9]+:[0-9]+: (warning|error):' |
-  sort -u || true)
+# The analyzer may end a path in a system header (Ipopt's SmartPtr): only the project's files count.
+diagnostics=$(sed 's/\x1b\[[0-9;]*m//g' "$log" | grep -E "^$root/[^:]+:[0-9]+:[0-9]+: (warning|error):" |
+  grep -v "^$root/build" | sort -u || true)
 if [ -n "$diagnostics" ]; then
   echo "lint: clang-tidy reports $(wc -l <<<"$diagnostics") diagnostics (full log: $log):" >&2
   echo "$diagnostics" >&2

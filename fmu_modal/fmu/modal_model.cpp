@@ -121,9 +121,9 @@ void ModalModel::update_static(double h) {
       q_[i] = qdot_[i] = 0.0;
       continue;
     }
-    const double dQ = input_derivative(vr_Q_[i], 1);
-    q_[i] = oscillators_[i].static_response(Q_[i] + dQ * h);
-    qdot_[i] = oscillators_[i].static_response(dQ);
+    const double Q_dot = input_derivative(vr_Q_[i], 1);
+    q_[i] = oscillators_[i].static_response(Q_[i] + Q_dot * h);
+    qdot_[i] = oscillators_[i].static_response(Q_dot);
   }
 }
 

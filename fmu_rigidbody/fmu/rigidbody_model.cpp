@@ -86,7 +86,10 @@ void RigidBodyModel::register_parameters() {
       .unit("s")
       .min(0.0);
   t.enumeration("method", "RigidBody.Method", method_, "integration method").parameter();
-  t.integer("max_steps", max_steps_, "most internal steps in one doStep").parameter().min(1).max(1e6);
+  t.integer("max_steps", max_steps_, "most internal steps in one doStep")
+      .parameter()
+      .min(1)
+      .max(1e6);
 }
 
 void RigidBodyModel::register_inputs_and_outputs() {
@@ -225,13 +228,13 @@ Loads RigidBodyModel::loads() const {
   l.M_B = vec(M_B_);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    l.dF_B[k] = input_derivative(vr_F_B_[i], 1);
-    l.dM_B[k] = input_derivative(vr_M_B_[i], 1);
+    l.F_B_dot[k] = input_derivative(vr_F_B_[i], 1);
+    l.M_B_dot[k] = input_derivative(vr_M_B_[i], 1);
   }
   require_finite(l.F_B, "F_B");
   require_finite(l.M_B, "M_B");
-  require_finite(l.dF_B, "der(F_B)");
-  require_finite(l.dM_B, "der(M_B)");
+  require_finite(l.F_B_dot, "der(F_B)");
+  require_finite(l.M_B_dot, "der(M_B)");
   return l;
 }
 

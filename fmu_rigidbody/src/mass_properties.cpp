@@ -31,7 +31,7 @@ MassProperties::MassProperties(double mass, const Eigen::Matrix3d& inertia)
     throw std::invalid_argument("inertia tensor is not symmetric");
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d principal = eig.eigenvalues();
+  const Eigen::Vector3d& principal = eig.eigenvalues();
   // Positive definite, with a margin against round-off: a tensor whose
   // smallest principal moment is 1e-12 of the largest cannot be inverted usefully.
   if (!(principal.minCoeff() > 1e-12 * scale)) {

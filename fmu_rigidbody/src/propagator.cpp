@@ -40,8 +40,8 @@ State RigidBodyPropagator::advance(const State& s, double h, const Loads& loads,
                                    double first_step) {
   require_finite(loads.F_B, "F_B");
   require_finite(loads.M_B, "M_B");
-  require_finite(loads.dF_B, "der(F_B)");
-  require_finite(loads.dM_B, "der(M_B)");
+  require_finite(loads.F_B_dot, "der(F_B)");
+  require_finite(loads.M_B_dot, "der(M_B)");
   require_finite(s.r_I, "r_I");
   require_finite(s.v_I, "v_I");
   require_finite(s.omega_B, "omega_B");

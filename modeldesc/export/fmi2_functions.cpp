@@ -77,6 +77,8 @@ void log_without_instance(const fmi2CallbackFunctions* f, fmi2String name, const
 }  // namespace
 
 extern "C" {
+// The fmi2 functions keep the FMI 2.0 standard's parameter names.
+// NOLINTBEGIN(readability-identifier-naming)
 
 const char* fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
 const char* fmi2GetVersion(void) { return fmi2Version; }
@@ -331,4 +333,5 @@ fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind, fmi2String
                  [](Instance&) { throw UsageError("fmi2PendingStatus: no asynchronous steps"); });
 }
 
+// NOLINTEND(readability-identifier-naming)
 }  // extern "C"

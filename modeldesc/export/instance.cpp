@@ -67,7 +67,7 @@ const char* to_string(FmuState s) {
   return "?";
 }
 
-Instance::Instance(std::string name, std::string resource_location,
+Instance::Instance(std::string name, const std::string& resource_location,
                    const fmi2CallbackFunctions* callbacks, bool logging_on)
     : logging_on_(logging_on) {
   if (callbacks != nullptr) callbacks_ = *callbacks;

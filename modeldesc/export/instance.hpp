@@ -41,8 +41,8 @@ struct SavedState {
 
 class Instance final : public Logger {
  public:
-  Instance(std::string name, std::string resource_location, const fmi2CallbackFunctions* callbacks,
-           bool logging_on);
+  Instance(std::string name, const std::string& resource_location,
+           const fmi2CallbackFunctions* callbacks, bool logging_on);
   ~Instance() override;
 
   // Logger

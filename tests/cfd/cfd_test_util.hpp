@@ -25,7 +25,7 @@ inline std::string mesh_from_geo(const std::string& geo,
                                  const std::map<std::string, double>& numbers,
                                  const std::string& tag, bool binary = false) {
   const std::string src = env("FF_SOURCE_DIR") + "/tests/cfd/geo/" + geo + ".geo";
-  const std::string out = (std::filesystem::current_path() / (geo + "_" + tag + ".msh")).string();
+  std::string out = (std::filesystem::current_path() / (geo + "_" + tag + ".msh")).string();
   std::ostringstream cmd;
   cmd << '"' << env("FF_GMSH") << "\" -3 \"" << src << "\" -format msh41";
   if (binary) cmd << " -bin";

@@ -78,7 +78,7 @@ TEST(CfdMesh, ReverseCuthillMcKeeNarrowsTheBand) {
 std::string write_msh(const std::string& name, const std::string& nodes, int num_nodes,
                       const std::string& volume_block, const std::string& surface_block,
                       int num_elements) {
-  const std::string path = (std::filesystem::current_path() / (name + ".msh")).string();
+  std::string path = (std::filesystem::current_path() / (name + ".msh")).string();
   std::ofstream out(path);
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n2\n2 1 \"farfield\"\n3 2 "
          "\"fluid\"\n$EndPhysicalNames\n$Entities\n0 0 1 1\n1 0 0 0 1 1 1 1 1 0\n1 0 0 0 1 1 1 1 2 "

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-namespace ff::flowtest {
+namespace ff::flow::test {
 
 // A file in the test's temporary folder holding `text`.
 inline std::filesystem::path write_file(const std::string& name, const std::string& text) {
@@ -17,7 +17,7 @@ inline std::filesystem::path write_file(const std::string& name, const std::stri
                    ("ff_flow_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
                     "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
-  const auto p = dir / name;
+  auto p = dir / name;
   std::ofstream(p) << text;
   return p;
 }
@@ -30,4 +30,4 @@ inline aero::FlightCondition condition(double V, double alpha, double beta = 0.0
   return aero::FlightCondition::make(v, omega, 1.225, 340.294);
 }
 
-}  // namespace ff::flowtest
+}  // namespace ff::flow::test

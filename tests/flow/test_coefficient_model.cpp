@@ -16,8 +16,8 @@
 #include <numbers>
 
 using namespace ff::aero;
-using ff::flowtest::condition;
-using ff::flowtest::write_file;
+using ff::flow::test::condition;
+using ff::flow::test::write_file;
 
 namespace {
 

@@ -168,7 +168,7 @@ std::string translation_modes() {
 }
 
 TEST(FlowCfd, TranslationModesGiveTheForceComponents) {
-  const auto file = ff::flowtest::write_file("translations.modal", translation_modes());
+  const auto file = ff::flow::test::write_file("translations.modal", translation_modes());
   FmuInstance rigid(flow(), "rigid");
   setup_cfd(rigid, 100);
   initialize(rigid);

@@ -307,8 +307,8 @@ Fit plunge_cfd(const std::string& msh, const Settings& set) {
 
 // The strip model of the same body (no fins), quasi-steady, at the states of the oscillation.
 Fit strip_model(const Settings& set) {
-  const auto body = ff::flowtest::write_file("cone_cylinder.csv",
-                                             "x,r\n0,0\n0.031923,0.0053205\n0.10641,0.0053205\n");
+  const auto body = ff::flow::test::write_file("cone_cylinder.csv",
+                                               "x,r\n0,0\n0.031923,0.0053205\n0.10641,0.0053205\n");
   FmuInstance strip(flow(), "strip");
   strip.set_integer(strip.vr("model"), 2);
   strip.set_string(strip.vr("body_file"), body.string());

@@ -113,7 +113,7 @@ std::string translation_modes() {
 }
 
 TEST(FlowFmuModal, GeneralisedForceOfARigidTranslationIsTheNormalForce) {
-  const auto file = ff::flowtest::write_file("translations.modal", translation_modes());
+  const auto file = ff::flow::test::write_file("translations.modal", translation_modes());
   FmuInstance inst(flow(), "flow");
   setup_aim7(inst, file.string(), 2);
   initialize(inst);

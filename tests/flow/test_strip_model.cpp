@@ -16,7 +16,7 @@
 #include <numbers>
 
 using namespace ff::aero;
-using ff::flowtest::condition;
+using ff::flow::test::condition;
 
 namespace {
 

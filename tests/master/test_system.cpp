@@ -29,7 +29,7 @@ struct Folder {
       fs::create_symlink(tst::fmu_path(name), dir.path() / (std::string(name) + ".fmu"));
   }
   fs::path write(const std::string& body, const std::string& after = "") const {
-    const fs::path f = dir.path() / "system.ssd";
+    fs::path f = dir.path() / "system.ssd";
     tst::write_file(f, tst::ssd_text("sys", body, after));
     return f;
   }

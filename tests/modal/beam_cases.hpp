@@ -22,7 +22,7 @@ inline BeamDescription uniform_beam(double L, const Section& s, std::size_t elem
 // A solid circular steel section of radius r: E 200 GPa, ν 0.3, ρ 7850;
 // Cowper's shear coefficient of a circle, κ = 6(1 + ν)/(7 + 6ν).
 struct SolidRod {
-  double r;
+  double r = 0.0;
   double E = 200e9, nu = 0.3, rho = 7850;
   double G() const { return E / (2 * (1 + nu)); }
   double kappa() const { return 6 * (1 + nu) / (7 + 6 * nu); }

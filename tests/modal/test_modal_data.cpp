@@ -169,7 +169,8 @@ TEST(ModalData, HermiteSamplingReproducesACubicAndItsSlope) {
   }
   d.modes.push_back(m);
   double worst = 0.0;
-  for (double s = 0.0; s <= 1.9; s += 0.0137) {
+  for (int k = 0; k * 0.0137 <= 1.9; ++k) {
+    const double s = k * 0.0137;
     const ShapeSample p = sample_shape(d, 0, s);
     worst = std::max({worst, std::abs(p.translation.z() - tz(s)), std::abs(p.slope.z() - dtz(s)),
                       std::abs(p.translation.y() - ty(s)), std::abs(p.slope.y() - dty(s)),

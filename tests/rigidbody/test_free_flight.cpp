@@ -65,9 +65,9 @@ TEST(FreeFlight, LinearlyRampingLoadsOverOneStep) {
   s.q = quat_from_euler321({0.3, 0.2, 0.0});
   Loads loads;
   loads.F_B = {30.0, -6.0, 9.0};
-  loads.dF_B = {-12.0, 4.0, 3.0};
+  loads.F_B_dot = {-12.0, 4.0, 3.0};
   loads.M_B = {0.4, 0.0, 0.0};
-  loads.dM_B = {-0.1, 0.0, 0.0};
+  loads.M_B_dot = {-0.1, 0.0, 0.0};
   const double h = 2.0;
   const State e = prop.advance(s, h, loads);
 
@@ -107,14 +107,14 @@ TEST(FreeFlight, RampWithoutRotationIsCubic) {
   s.q = quat_from_euler321({-0.7, 0.4, 1.1});
   Loads loads;
   loads.F_B = {30.0, -6.0, 9.0};
-  loads.dF_B = {-12.0, 4.0, 3.0};
+  loads.F_B_dot = {-12.0, 4.0, 3.0};
   const double h = 1.5;
   const State e = prop.advance(s, h, loads);
   const Eigen::Matrix3d r = test::dcm_321(-0.7, 0.4, 1.1).transpose();
   const Eigen::Vector3d g(0.0, 0.0, g0);
-  const Eigen::Vector3d v_ref = s.v_I + r * (loads.F_B * h + loads.dF_B * h * h / 2) / m + g * h;
+  const Eigen::Vector3d v_ref = s.v_I + r * (loads.F_B * h + loads.F_B_dot * h * h / 2) / m + g * h;
   const Eigen::Vector3d r_ref =
-      s.v_I * h + r * (loads.F_B * h * h / 2 + loads.dF_B * h * h * h / 6) / m + g * h * h / 2;
+      s.v_I * h + r * (loads.F_B * h * h / 2 + loads.F_B_dot * h * h * h / 6) / m + g * h * h / 2;
   expect_within("force ramp, fixed attitude: velocity relative error", rel(e.v_I, v_ref), 1e-10);
   expect_within("force ramp, fixed attitude: position relative error", rel(e.r_I, r_ref), 1e-10);
 }

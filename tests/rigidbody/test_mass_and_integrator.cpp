@@ -224,7 +224,7 @@ TEST(Propagator, RefusesNonFiniteInputsNamingThem) {
   EXPECT_NE(message_of([&] { prop.advance(State{}, 0.1, loads); }).find("M_B[2]"),
             std::string::npos);
   loads = {};
-  loads.dF_B[0] = std::numeric_limits<double>::infinity();
+  loads.F_B_dot[0] = std::numeric_limits<double>::infinity();
   EXPECT_NE(message_of([&] { prop.advance(State{}, 0.1, loads); }).find("der(F_B)[1]"),
             std::string::npos);
   EXPECT_NE(message_of([&] { prop.advance(State{}, 0.0, Loads{}); }).find("step size"),

@@ -21,7 +21,7 @@ namespace ff::rb {
 class CvodeIntegrator final : public OdeIntegrator {
  public:
   CvodeIntegrator(std::size_t size, const IntegratorSettings& settings);
-  ~CvodeIntegrator();
+  ~CvodeIntegrator() override;
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 

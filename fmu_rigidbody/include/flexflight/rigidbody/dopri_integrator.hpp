@@ -22,7 +22,7 @@ class DopriIntegrator final : public OdeIntegrator {
  public:
   // settings.method must be Dopri5.
   DopriIntegrator(std::size_t size, const IntegratorSettings& settings);
-  ~DopriIntegrator();
+  ~DopriIntegrator() override;
   DopriIntegrator(const DopriIntegrator&) = delete;
   DopriIntegrator& operator=(const DopriIntegrator&) = delete;
 

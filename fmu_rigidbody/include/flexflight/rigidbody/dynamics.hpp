@@ -31,15 +31,15 @@ struct State {
 };
 
 // Force and moment over a step, linear in the time tau since its start:
-// F(tau) = F_B + dF_B tau (dF_B = 0 holds the input over the step).
+// F(tau) = F_B + F_B_dot tau (F_B_dot = 0 holds the input over the step).
 struct Loads {
   Eigen::Vector3d F_B = Eigen::Vector3d::Zero();
   Eigen::Vector3d M_B = Eigen::Vector3d::Zero();
-  Eigen::Vector3d dF_B = Eigen::Vector3d::Zero();
-  Eigen::Vector3d dM_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d F_B_dot = Eigen::Vector3d::Zero();
+  Eigen::Vector3d M_B_dot = Eigen::Vector3d::Zero();
 
-  Eigen::Vector3d force(double tau) const { return F_B + tau * dF_B; }
-  Eigen::Vector3d moment(double tau) const { return M_B + tau * dM_B; }
+  Eigen::Vector3d force(double tau) const { return F_B + tau * F_B_dot; }
+  Eigen::Vector3d moment(double tau) const { return M_B + tau * M_B_dot; }
 };
 
 // What the state implies, for outputs.

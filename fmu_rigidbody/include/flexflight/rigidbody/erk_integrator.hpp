@@ -22,7 +22,7 @@ class ErkIntegrator final : public OdeIntegrator {
  public:
   // settings.method must be Erk.
   ErkIntegrator(std::size_t size, const IntegratorSettings& settings);
-  ~ErkIntegrator();
+  ~ErkIntegrator() override;
   ErkIntegrator(const ErkIntegrator&) = delete;
   ErkIntegrator& operator=(const ErkIntegrator&) = delete;
 

@@ -12,6 +12,9 @@
 extern "C" {
 #endif
 
+// The FMI 2.0 standard's names (types, enumerators, members, parameters) as it spells them.
+// NOLINTBEGIN(readability-identifier-naming)
+
 /* ---- Platform types ("default" platform) ---- */
 #define fmi2TypesPlatform "default"
 #define fmi2Version "2.0"
@@ -192,6 +195,8 @@ FF_FMI2_EXPORT fmi2GetRealStatusTYPE fmi2GetRealStatus;
 FF_FMI2_EXPORT fmi2GetIntegerStatusTYPE fmi2GetIntegerStatus;
 FF_FMI2_EXPORT fmi2GetBooleanStatusTYPE fmi2GetBooleanStatus;
 FF_FMI2_EXPORT fmi2GetStringStatusTYPE fmi2GetStringStatus;
+
+// NOLINTEND(readability-identifier-naming)
 
 #ifdef __cplusplus
 }

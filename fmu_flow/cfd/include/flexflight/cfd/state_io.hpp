@@ -53,7 +53,7 @@ class StateReader {
   template <class T>
   void get_vector(std::vector<T>& v) {
     const auto n = get<std::size_t>();
-    if (n > (bytes_.size() - pos_) / (sizeof(T) > 0 ? sizeof(T) : 1))
+    if (n > (bytes_.size() - pos_) / sizeof(T))  // sizeof(T) >= 1 for every object type
       throw std::runtime_error("CFD state: vector of " + std::to_string(n) +
                                " entries exceeds the saved bytes");
     v.resize(n);
