@@ -26,7 +26,7 @@ packages=(
   build-essential cmake pkg-config zip unzip
   libeigen3-dev libsundials-dev coinor-libipopt-dev libpugixml-dev libzip-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils gmsh python3-matplotlib libboost-dev
-  python3-dev pybind11-dev python3-pybind11 python3-numpy
+  python3-dev pybind11-dev python3-pybind11 python3-numpy zlib1g-dev
 )
 
 # Only the CFD benchmark needs these (it runs OpenFOAM's rhoCentralFoam).
