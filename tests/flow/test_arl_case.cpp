@@ -31,7 +31,7 @@
 #include <numbers>
 #include <sstream>
 
-using cd = std::complex<double>;
+using Complex = std::complex<double>;
 
 namespace {
 
@@ -200,7 +200,7 @@ TEST(ArlCase, InitialTotalAngleOfAttackIsAFewTenthsOfADegree) {
 }
 
 // Complex yaw xi = (v - e)_y + i (v - e)_z against arc length.
-void complex_yaw(const ArlRun& r, std::vector<double>& s, std::vector<cd>& xi) {
+void complex_yaw(const ArlRun& r, std::vector<double>& s, std::vector<Complex>& xi) {
   s.assign(1, 0.0);
   xi.clear();
   for (std::size_t i = 0; i < r.rows(); ++i) {
@@ -229,16 +229,16 @@ TEST(ArlCase, LargestYawMatchesTheEpicyclicArmsOfTheInitialState) {
   const double rho = r.at("flow.rho", 0), S = 0.25 * std::numbers::pi * d * d;
   const double P = Ixx * p / (Iyy * V), M = rho * S * d * c.Cma / (2 * Iyy);
   const double D = std::sqrt(P * P - 4 * M);
-  const cd phi_f(0.0, (P + D) / 2), phi_s(0.0, (P - D) / 2);
+  const Complex phi_f(0.0, (P + D) / 2), phi_s(0.0, (P - D) / 2);
   std::vector<double> s;
-  std::vector<cd> xi;
+  std::vector<Complex> xi;
   complex_yaw(r, s, xi);
   const Eigen::Matrix3d R = r.quat(0).toRotationMatrix();
   const Eigen::Vector3d w_I = R * r.vec("body.omega_B", 0);
   // e' = (w x e) / V; xi' = -(e')_y - i (e')_z.
   const Eigen::Vector3d de = w_I.cross(Eigen::Vector3d(R.col(0))) / V;
-  const cd xi0 = xi[0], dxi0(-de.y(), -de.z());
-  const cd K_f = (dxi0 - phi_s * xi0) / (phi_f - phi_s), K_s = xi0 - K_f;
+  const Complex xi0 = xi[0], dxi0(-de.y(), -de.z());
+  const Complex K_f = (dxi0 - phi_s * xi0) / (phi_f - phi_s), K_s = xi0 - K_f;
   double largest = 0.0, largest_total = 0.0;
   for (std::size_t i = 0; i < xi.size(); ++i) {
     largest = std::max(largest, std::abs(xi[i]));
@@ -259,7 +259,7 @@ TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
   const ArlRun& r = small_yaw_run();
   // Complex yaw against arc length, resampled on a uniform grid.
   std::vector<double> s;
-  std::vector<cd> xi;
+  std::vector<Complex> xi;
   complex_yaw(r, s, xi);
   double V_sum = 0, p_sum = 0, rho_sum = 0, M_sum = 0;
   for (std::size_t i = 0; i < r.rows(); ++i) {
@@ -269,7 +269,7 @@ TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
   const double n = static_cast<double>(r.rows());
   const double V = V_sum / n, p = p_sum / n, rho = rho_sum / n, mach = M_sum / n;
   const double h = 0.1;
-  std::vector<cd> u;
+  std::vector<Complex> u;
   for (double x = 0.0; x <= s.back(); x += h) {
     const auto k =
         static_cast<std::size_t>(std::upper_bound(s.begin(), s.end(), x) - s.begin()) - 1;
@@ -290,11 +290,11 @@ TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
   Eigen::Matrix3cd companion = Eigen::Matrix3cd::Zero();
   companion.row(0) = -a.transpose();
   companion(1, 0) = companion(2, 1) = 1.0;
-  std::vector<cd> roots;
-  for (const cd& z : Eigen::ComplexEigenSolver<Eigen::Matrix3cd>(companion).eigenvalues())
+  std::vector<Complex> roots;
+  for (const Complex& z : Eigen::ComplexEigenSolver<Eigen::Matrix3cd>(companion).eigenvalues())
     roots.push_back(std::log(z) / h);
   std::sort(roots.begin(), roots.end(),
-            [](cd x, cd y) { return std::abs(x.imag()) > std::abs(y.imag()); });
+            [](Complex x, Complex y) { return std::abs(x.imag()) > std::abs(y.imag()); });
   roots.resize(2);
   if (roots[0].imag() < roots[1].imag()) std::swap(roots[0], roots[1]);
 
@@ -308,8 +308,8 @@ TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
   const double H = rs * (c.CNa - 2 * c.CX0 - mass * d * d / Iyy * c.Cmq);
   const double T = rs * (c.CNa - c.CX0 + mass * d * d / Ixx * c.Cmpa);
   const double D = std::sqrt(P * P - 4 * M);
-  const cd theory[2] = {cd(-(H - P * (2 * T - H) / D) / 2, (P + D) / 2),
-                        cd(-(H + P * (2 * T - H) / D) / 2, (P - D) / 2)};
+  const Complex theory[2] = {Complex(-(H - P * (2 * T - H) / D) / 2, (P + D) / 2),
+                        Complex(-(H + P * (2 * T - H) / D) / 2, (P - D) / 2)};
   std::printf("  mean Mach %.3f, V %.1f m/s, p %.0f rad/s\n", mach, V, p);
   for (int k = 0; k < 2; ++k) {
     const auto i = static_cast<std::size_t>(k);

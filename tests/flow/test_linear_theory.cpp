@@ -27,7 +27,7 @@
 #include <numbers>
 
 using namespace ff;
-using cd = std::complex<double>;
+using Complex = std::complex<double>;
 
 namespace {
 
@@ -48,7 +48,7 @@ aero::CoefficientModel model(const Case& c) {
 }
 
 struct Modes {
-  std::array<cd, 2> root;  // l + i f per metre, fast (larger f) first
+  std::array<Complex, 2> root;  // l + i f per metre, fast (larger f) first
 };
 
 Modes mccoy(const Case& c) {
@@ -58,12 +58,12 @@ Modes mccoy(const Case& c) {
   const double H = rs * (c.CNa - 2 * c.CX0 - mass * d * d / Iyy * c.Cmq);
   const double T = rs * (c.CNa - c.CX0 + mass * d * d / Ixx * c.Cmpa);
   const double D = std::sqrt(P * P - 4 * M);
-  return {{cd(-(H - P * (2 * T - H) / D) / 2, (P + D) / 2),
-           cd(-(H + P * (2 * T - H) / D) / 2, (P - D) / 2)}};
+  return {{Complex(-(H - P * (2 * T - H) / D) / 2, (P + D) / 2),
+           Complex(-(H + P * (2 * T - H) / D) / 2, (P - D) / 2)}};
 }
 
 // Runs the 6-DOF in arc length with RK4 and returns xi at every `every`-th step.
-std::vector<cd> fly(const Case& c, double ds, int steps, int every, double* spin_ratio_drift) {
+std::vector<Complex> fly(const Case& c, double ds, int steps, int every, double* spin_ratio_drift) {
   const rb::RigidBodyDynamics dyn(rb::MassProperties(mass, rb::InertiaParameters{Ixx, Iyy, Iyy}),
                                   0.0);
   const aero::CoefficientModel aero = model(c);
@@ -81,7 +81,7 @@ std::vector<cd> fly(const Case& c, double ds, int steps, int every, double* spin
   s0.omega_B = {c.p0, 4.0, -2.0};
   Y y{}, k1{}, k2{}, k3{}, k4{}, t{};
   s0.pack(y);
-  std::vector<cd> xi;
+  std::vector<Complex> xi;
   auto record = [&]() {
     const rb::State s = rb::State::unpack(y);
     const Eigen::Vector3d e = rb::body_to_inertial(s.q).col(0), v = s.v_I.normalized();
@@ -106,7 +106,7 @@ std::vector<cd> fly(const Case& c, double ds, int steps, int every, double* spin
 }
 
 // Prony: xi[n+2] + a1 xi[n+1] + a0 xi[n] = 0 by least squares; roots -> l + i f.
-Modes prony(const std::vector<cd>& xi, double h) {
+Modes prony(const std::vector<Complex>& xi, double h) {
   const auto n = static_cast<Eigen::Index>(xi.size()) - 2;
   Eigen::MatrixXcd A(n, 2);
   Eigen::VectorXcd b(n);
@@ -117,8 +117,8 @@ Modes prony(const std::vector<cd>& xi, double h) {
     b(k) = -xi[i + 2];
   }
   const Eigen::VectorXcd a = A.colPivHouseholderQr().solve(b);
-  const cd disc = std::sqrt(a(0) * a(0) - 4.0 * a(1));
-  std::array<cd, 2> r{std::log((-a(0) + disc) / 2.0) / h, std::log((-a(0) - disc) / 2.0) / h};
+  const Complex disc = std::sqrt(a(0) * a(0) - 4.0 * a(1));
+  std::array<Complex, 2> r{std::log((-a(0) + disc) / 2.0) / h, std::log((-a(0) - disc) / 2.0) / h};
   if (r[0].imag() < r[1].imag()) std::swap(r[0], r[1]);
   return {r};
 }
@@ -129,7 +129,7 @@ void expect_linear_theory(const Case& c) {
   const auto xi = fly(c, ds, 60000, static_cast<int>(std::lround(h / ds)), &drift);  // 120 m
   EXPECT_LT(std::abs(drift), 1e-3) << "p d / V must stay constant";
   double max_yaw = 0.0;
-  for (const cd& x : xi) max_yaw = std::max(max_yaw, std::abs(x));
+  for (const Complex& x : xi) max_yaw = std::max(max_yaw, std::abs(x));
   EXPECT_LT(max_yaw, 0.02) << "small yaw";
   const Modes fit = prony(xi, h), ref = mccoy(c);
   const double V = c.V0;
@@ -165,11 +165,11 @@ TEST(LinearTheory, WithMagnusMomentAndFasterSpin) {
 
 TEST(LinearTheory, PronyRecoversTwoKnownExponentials) {
   // The fit itself, on a synthetic signal.
-  const std::array<cd, 2> r{cd(-0.01, 0.35), cd(-0.02, -0.31)};
-  std::vector<cd> xi;
+  const std::array<Complex, 2> r{Complex(-0.01, 0.35), Complex(-0.02, -0.31)};
+  std::vector<Complex> xi;
   for (int n = 0; n < 1000; ++n)
     xi.push_back(0.003 * std::exp(r[0] * (0.1 * n)) +
-                 cd(0.001, 0.002) * std::exp(r[1] * (0.1 * n)));
+                 Complex(0.001, 0.002) * std::exp(r[1] * (0.1 * n)));
   const Modes m = prony(xi, 0.1);
   EXPECT_NEAR(std::abs(m.root[0] - r[0]), 0.0, 1e-9);
   EXPECT_NEAR(std::abs(m.root[1] - r[1]), 0.0, 1e-9);

@@ -146,13 +146,13 @@ void ScriptedSystem::set(const std::vector<std::pair<std::string, std::string>>&
     std::vector<std::string> texts;
     for (const auto& [name, value] : values) texts.push_back(name + "=" + value);
     apply_parameters(structure_, probe(), texts);  // throws naming the variable
-    for (const auto& [name, value] : values) {
+    for (const auto& setting : values) {
       auto it = std::find_if(settings_.begin(), settings_.end(),
-                             [&](const auto& s) { return s.first == name; });
+                             [&](const auto& s) { return s.first == setting.first; });
       if (it != settings_.end())
-        it->second = value;
+        it->second = setting.second;
       else
-        settings_.emplace_back(name, value);
+        settings_.push_back(setting);
     }
     return 0;
   });

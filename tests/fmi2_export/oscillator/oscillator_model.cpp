@@ -95,21 +95,21 @@ void Oscillator::exit_initialization() {
 void Oscillator::do_step(double t, double h) {
   (void)t;
   if (!std::isfinite(force_)) throw std::invalid_argument("input F is not finite");
-  const double dF = input_derivative(vr_force_, 1);  // N/s, F linear over the step
+  const double F_dot = input_derivative(vr_force_, 1);  // N/s, F linear over the step
   const double dt = h / substeps_;
   for (int i = 0; i < substeps_; ++i) {
     const double s = i * dt;
     if (integrator_ == Euler) {
-      const auto k1 = rhs(x_, v_, force_ + dF * s);
+      const auto k1 = rhs(x_, v_, force_ + F_dot * s);
       x_ += dt * k1[0];
       v_ += dt * k1[1];
     } else {
-      const auto k1 = rhs(x_, v_, force_ + dF * s);
+      const auto k1 = rhs(x_, v_, force_ + F_dot * s);
       const auto k2 =
-          rhs(x_ + 0.5 * dt * k1[0], v_ + 0.5 * dt * k1[1], force_ + dF * (s + 0.5 * dt));
+          rhs(x_ + 0.5 * dt * k1[0], v_ + 0.5 * dt * k1[1], force_ + F_dot * (s + 0.5 * dt));
       const auto k3 =
-          rhs(x_ + 0.5 * dt * k2[0], v_ + 0.5 * dt * k2[1], force_ + dF * (s + 0.5 * dt));
-      const auto k4 = rhs(x_ + dt * k3[0], v_ + dt * k3[1], force_ + dF * (s + dt));
+          rhs(x_ + 0.5 * dt * k2[0], v_ + 0.5 * dt * k2[1], force_ + F_dot * (s + 0.5 * dt));
+      const auto k4 = rhs(x_ + dt * k3[0], v_ + dt * k3[1], force_ + F_dot * (s + dt));
       x_ += dt / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]);
       v_ += dt / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]);
     }
@@ -117,7 +117,7 @@ void Oscillator::do_step(double t, double h) {
   }
   status_ = label_ + ": stepped";
   compute_outputs();
-  a_ = rhs(x_, v_, force_ + dF * h)[1];  // with the input as interpolated to the step's end
+  a_ = rhs(x_, v_, force_ + F_dot * h)[1];  // with the input as interpolated to the step's end
 }
 
 double Oscillator::output_derivative(md::ValueReference vr, int order) const {
