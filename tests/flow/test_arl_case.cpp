@@ -309,7 +309,7 @@ TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
   const double T = rs * (c.CNa - c.CX0 + mass * d * d / Ixx * c.Cmpa);
   const double D = std::sqrt(P * P - 4 * M);
   const Complex theory[2] = {Complex(-(H - P * (2 * T - H) / D) / 2, (P + D) / 2),
-                        Complex(-(H + P * (2 * T - H) / D) / 2, (P - D) / 2)};
+                             Complex(-(H + P * (2 * T - H) / D) / 2, (P - D) / 2)};
   std::printf("  mean Mach %.3f, V %.1f m/s, p %.0f rad/s\n", mach, V, p);
   for (int k = 0; k < 2; ++k) {
     const auto i = static_cast<std::size_t>(k);
