@@ -197,13 +197,21 @@ void Instance::terminate() {
 void Instance::reset() { create_model(); }
 
 const md::ScalarVariable& Instance::variable(fmi2ValueReference vr, md::VarType type) const {
-  const md::ScalarVariable* v = model_->variables().find(vr);
+  const md::ScalarVariable* v = model_->variables().lookup(vr).first;
   if (v == nullptr) throw UsageError("unknown value reference " + std::to_string(vr));
   const bool integer_like = type == md::VarType::Integer && v->type == md::VarType::Enumeration;
   if (v->type != type && !integer_like)
     throw UsageError("value reference " + std::to_string(vr) + " ('" + v->name + "') is " +
                      md::to_string(v->type) + ", not " + md::to_string(type));
   return *v;
+}
+
+double* Instance::real_storage(fmi2ValueReference vr, const md::ScalarVariable*& var) const {
+  const auto [v, storage] = model_->variables().lookup(vr);
+  if (v == nullptr || v->type != md::VarType::Real)
+    variable(vr, md::VarType::Real);  // throws, naming the reference and its type
+  var = v;
+  return static_cast<double*>(storage);
 }
 
 void Instance::check_settable(const md::ScalarVariable& v) const {
@@ -260,10 +268,8 @@ void Instance::refresh_outputs() {
 void Instance::get_real(const fmi2ValueReference vr[], std::size_t n, fmi2Real value[]) {
   FF_CHECK_ARRAYS(n, vr, value);
   refresh_outputs();
-  for (std::size_t i = 0; i < n; ++i) {
-    variable(vr[i], md::VarType::Real);
-    value[i] = model_->variables().get_real(vr[i]);
-  }
+  const md::ScalarVariable* v = nullptr;
+  for (std::size_t i = 0; i < n; ++i) value[i] = *real_storage(vr[i], v);
 }
 void Instance::get_integer(const fmi2ValueReference vr[], std::size_t n, fmi2Integer value[]) {
   FF_CHECK_ARRAYS(n, vr, value);
@@ -292,13 +298,14 @@ void Instance::get_string(const fmi2ValueReference vr[], std::size_t n, fmi2Stri
 
 void Instance::set_real(const fmi2ValueReference vr[], std::size_t n, const fmi2Real value[]) {
   FF_CHECK_ARRAYS(n, vr, value);
+  const md::ScalarVariable* v = nullptr;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto& v = variable(vr[i], md::VarType::Real);
-    check_settable(v);
-    const std::string problem = md::VariableTable::check_real(v, value[i]);
+    real_storage(vr[i], v);
+    check_settable(*v);
+    const std::string problem = md::VariableTable::check_real(*v, value[i]);
     if (!problem.empty()) throw UsageError(problem);
   }
-  for (std::size_t i = 0; i < n; ++i) model_->variables().set_real(vr[i], value[i]);
+  for (std::size_t i = 0; i < n; ++i) *real_storage(vr[i], v) = value[i];
   outputs_stale_ = n > 0 || outputs_stale_;
 }
 void Instance::set_integer(const fmi2ValueReference vr[], std::size_t n,

@@ -91,6 +91,8 @@ class Instance final : public Logger {
  private:
   void create_model();
   const md::ScalarVariable& variable(fmi2ValueReference vr, md::VarType type) const;
+  // The variable's value, checked as variable() does (one lookup).
+  double* real_storage(fmi2ValueReference vr, const md::ScalarVariable*& var) const;
   void check_settable(const md::ScalarVariable& v) const;
   void refresh_outputs();
   void check_enumeration(const md::ScalarVariable& v, int value) const;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <stdexcept>
+#include <utility>
 
 namespace ff::master {
 
@@ -69,59 +70,130 @@ CsvRecorder::CsvRecorder(const std::filesystem::path& file, CoupledSystem& syste
   if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
   out_ = std::fopen(file.c_str(), "w");
   if (out_ == nullptr) throw std::runtime_error("cannot write the result file " + file.string());
-  buffer_.reserve(2 * kBlock);
-  buffer_ += "time";
-  for (const auto& n : names_) buffer_ += "," + csv_field(n);
-  buffer_ += "\n";
-  flush();
+  std::string header = "time";
+  for (const auto& n : names_) header += "," + csv_field(n);
+  header += "\n";
+  if (std::fwrite(header.data(), 1, header.size(), out_) != header.size() ||
+      std::fflush(out_) != 0) {
+    std::fclose(out_);
+    throw std::runtime_error("cannot write the result file " + file.string());
+  }
+  writer_ = std::thread([this] { write_loop(); });
 }
 
 CsvRecorder::~CsvRecorder() {
-  if (out_ == nullptr) return;
-  flush();
+  try {
+    flush();
+  } catch (const std::exception&) {  // a failed write: reported by the flush() of the run
+  }
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  work_.notify_all();
+  writer_.join();
   std::fclose(out_);
-}
-
-void CsvRecorder::append(double x) {
-  char tmp[32];
-  const auto r = std::to_chars(tmp, tmp + sizeof tmp, x);
-  buffer_.append(tmp, r.ptr);
 }
 
 void CsvRecorder::record(double t, bool refresh) {
   if (refresh)
     for (std::size_t i = 0; i < system_.size(); ++i)
       system_.read_recorded_outputs(system_.component(i));
-  append(t);
+  block_.reals.push_back(t);
   for (const Column& col : columns_) {
-    buffer_ += ',';
     Component& c = system_.component(col.component);
     switch (col.type) {
       case md::VarType::Real:
-        append(c.out[col.slot]);
+        block_.reals.push_back(c.out[col.slot]);
         break;
       case md::VarType::Integer:
       case md::VarType::Enumeration:
-        buffer_ += std::to_string(c.instance().get_integer(col.vr));
+        block_.texts.push_back(std::to_string(c.instance().get_integer(col.vr)));
         break;
       case md::VarType::Boolean:
-        buffer_ += c.instance().get_boolean(col.vr) ? '1' : '0';
+        block_.texts.emplace_back(c.instance().get_boolean(col.vr) ? "1" : "0");
         break;
       case md::VarType::String:
-        buffer_ += csv_field(c.instance().get_string(col.vr));
+        block_.texts.push_back(csv_field(c.instance().get_string(col.vr)));
         break;
     }
   }
-  buffer_ += '\n';
+  ++block_.rows;
   ++rows_;
-  if (buffer_.size() >= kBlock) flush();
+  if (block_.reals.size() + 8 * block_.texts.size() >= kBlock / 8) hand_over();
+}
+
+void CsvRecorder::hand_over() {
+  if (block_.rows == 0) return;
+  {
+    const std::lock_guard lock(mutex_);
+    queue_.push_back(std::move(block_));
+    if (!spare_.empty()) {
+      block_ = std::move(spare_.back());
+      spare_.pop_back();
+    } else {
+      block_ = Block{};
+    }
+  }
+  block_.reals.clear();
+  block_.texts.clear();
+  block_.rows = 0;
+  work_.notify_one();
+}
+
+void CsvRecorder::format(const Block& b, std::string& text) const {
+  text.clear();
+  std::size_t r = 0, s = 0;
+  char tmp[32];
+  const auto append = [&](double x) {
+    const auto end = std::to_chars(tmp, tmp + sizeof tmp, x).ptr;
+    text.append(tmp, end);
+  };
+  for (std::size_t row = 0; row < b.rows; ++row) {
+    append(b.reals[r++]);
+    for (const Column& col : columns_) {
+      text += ',';
+      if (col.type == md::VarType::Real)
+        append(b.reals[r++]);
+      else
+        text += b.texts[s++];
+    }
+    text += '\n';
+  }
+}
+
+void CsvRecorder::write_loop() {
+  std::string text;
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    work_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // stop_, and everything written
+    Block b = std::move(queue_.front());
+    queue_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    std::exception_ptr error;
+    try {
+      format(b, text);
+      if (std::fwrite(text.data(), 1, text.size(), out_) != text.size())
+        throw std::runtime_error("cannot write the result file " + file_.string());
+    } catch (...) {
+      error = std::current_exception();
+    }
+    lock.lock();
+    if (error && !write_error_) write_error_ = error;
+    spare_.push_back(std::move(b));
+    busy_ = false;
+    done_.notify_all();
+  }
 }
 
 void CsvRecorder::flush() {
-  if (out_ == nullptr || buffer_.empty()) return;
-  std::fwrite(buffer_.data(), 1, buffer_.size(), out_);
+  hand_over();
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [&] { return queue_.empty() && !busy_; });
   std::fflush(out_);
-  buffer_.clear();
+  if (write_error_) std::rethrow_exception(std::exchange(write_error_, nullptr));
 }
 
 }  // namespace ff::master

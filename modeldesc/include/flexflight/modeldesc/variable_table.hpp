@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace ff::md {
@@ -84,6 +85,13 @@ class VariableTable {
   double get_real(ValueReference vr) const;
   // Where a Real variable's value lives (valid as long as the model); throws as get_real.
   const double* real_address(ValueReference vr) const;
+  // A variable and where its value lives, without checks: {nullptr, nullptr}
+  // for an unknown value reference.
+  std::pair<const ScalarVariable*, void*> lookup(ValueReference vr) const {
+    const Entry* e = by_vr(vr);
+    return e == nullptr ? std::pair<const ScalarVariable*, void*>{nullptr, nullptr}
+                        : std::pair<const ScalarVariable*, void*>{&e->var, e->storage};
+  }
   int get_integer(ValueReference vr) const;  // Integer and Enumeration
   bool get_boolean(ValueReference vr) const;
   const std::string& get_string(ValueReference vr) const;
