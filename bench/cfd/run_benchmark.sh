@@ -35,21 +35,17 @@ gas_constant = 287.0576
 ref_area = 0.785398
 ref_length = 1
 moment_center = 5 0 0
-# Face-average Green-Gauss gradients and renewed first-order holds: the configuration of the
-# README's results (the defaults are now node-based Green-Gauss, about 2 % more instructions per
-# iteration, and permanent holds). With face-neighbour least-squares gradients the unlimited MUSCL
-# scheme is unstable on this tetrahedral mesh (a 1e-3 density perturbation of the uniform
-# Mach 3 stream grows, at CFL 1 as at 20; cfd_flow_change with bc.wall=farfield seed=1e-3), the
-# limiter holds the growth at a few per cent of p everywhere and the forces never settle.
-gradient = green_gauss
-steady_hold = renewed
+# The solver's defaults (node-based Green-Gauss gradients, Venkatakrishnan's limiter with its
+# default K, permanent first-order holds) but for the CFL ramp. BENCH_KEYS (lines "key = value")
+# are appended, e.g. the configuration of earlier results:
+# BENCH_KEYS=$'gradient = green_gauss\nsteady_hold = renewed\nvenkat_k = 1'.
 cfl = 40
 cfl_start = 2
-venkat_k = 1
 # Run all iterations (the 0.1 % criterion needs 25 % more wall time after the forces settled).
 residual_drop = 14
 write_vtk = false
 output = projectile
+${BENCH_KEYS:-}
 CFG
 echo "$GEO" > geometry.txt
 if [[ " $PARTS " == *" ours "* ]]; then
