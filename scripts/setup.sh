@@ -138,6 +138,9 @@ case "$job" in
         -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
     fi
     cmake --build "$san" -j "$jobs"
+    # FF_MAX_FILE_BYTES: an instrumented Flow.so is ~97 MB, above the 64 MiB default cap on an
+    # archive entry.
+    FF_MAX_FILE_BYTES=$((1 << 30)) \
     ASAN_OPTIONS="detect_leaks=1:halt_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
       ctest --test-dir "$san" -L 'unit|fmu|integration' -LE long --output-on-failure -j "$jobs"
     ;;

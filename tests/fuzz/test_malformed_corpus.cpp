@@ -485,9 +485,18 @@ TEST_P(MalformedInput, EndsWithItsExitCodeAndMessage) {
   const char* old_tmp = std::getenv("TMPDIR");
   const std::string saved_tmp = old_tmp != nullptr ? old_tmp : "";
   ::setenv("TMPDIR", tmp.c_str(), 1);
-  if (!c.max_file_bytes.empty()) ::setenv("FF_MAX_FILE_BYTES", c.max_file_bytes.c_str(), 1);
+  // The case's limit, or the default one (whatever the environment of the test run says).
+  const char* old_max = std::getenv("FF_MAX_FILE_BYTES");
+  const std::string saved_max = old_max != nullptr ? old_max : "";
+  if (!c.max_file_bytes.empty())
+    ::setenv("FF_MAX_FILE_BYTES", c.max_file_bytes.c_str(), 1);
+  else
+    ::unsetenv("FF_MAX_FILE_BYTES");
   const tst::CommandResult r = tst::run_flexflight(a);
-  ::unsetenv("FF_MAX_FILE_BYTES");
+  if (old_max != nullptr)
+    ::setenv("FF_MAX_FILE_BYTES", saved_max.c_str(), 1);
+  else
+    ::unsetenv("FF_MAX_FILE_BYTES");
   if (saved_tmp.empty())
     ::unsetenv("TMPDIR");
   else
