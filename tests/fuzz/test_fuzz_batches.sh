@@ -8,6 +8,9 @@
 set -euo pipefail
 fuzz=$1 fmu=$2
 n=60
+# Under AddressSanitizer (scripts/setup.sh sanitize) the Crash FMU's deliberate SIGSEGV must reach
+# the driver as a signal, not as ASan's report and exit code 1.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}handle_segv=0"
 run() {  # the driver exits 1 when it finds a crash or a hang
   local code=0
   "$fuzz" "$fmu" --sequences "$n" --seed 7 --alarm 1 --quiet --batch "$1" > "$2" || code=$?
