@@ -267,13 +267,14 @@ const std::vector<Case>& cases() {
          return e;
        }),
        kFmu, "entry '/tmp/ff-absolute\\.txt' would land outside"},
+      // The limit lies above Gain.so (2.6 MB; 19.5 MB built with AddressSanitizer).
       {"FmuEntryAboveTheSizeLimit", bad_fmu([](const fs::path& d) {
          auto e = gain_entries(d);
-         e.push_back({'z', "resources/zeros.bin", "3000000"});
+         e.push_back({'z', "resources/zeros.bin", "30000000"});
          return e;
        }),
-       kFmu, "entry 'resources/zeros\\.bin' has 3000000 bytes, more than the limit of 2900000",
-       "2900000"},
+       kFmu, "entry 'resources/zeros\\.bin' has 30000000 bytes, more than the limit of 29000000",
+       "29000000"},
       {"FmuZipBomb",  // 80 MB of zeros in ~80 kB, default limit 64 MiB
        bad_fmu([](const fs::path& d) {
          auto e = gain_entries(d);
