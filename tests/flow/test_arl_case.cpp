@@ -127,7 +127,9 @@ TEST(ArlCase, ShippedSystemFilesAreSchemaValid) {
 
 TEST(ArlCase, RunsInUnderFiveSeconds) {
   std::printf("  flexflight run arl_finner.ssp: %.3f s wall, %zu rows\n", run().wall, run().rows());
+#ifndef FF_SANITIZED_BUILD  // instrumented code runs 15-25 times slower
   EXPECT_LT(run().wall, 5.0);
+#endif
   const double range = run().at("body.r_I[1]", run().rows() - 1) - run().at("body.r_I[1]", 0);
   EXPECT_NEAR(range, 100.0, 5.0);  // the paper's ~100 m
 }

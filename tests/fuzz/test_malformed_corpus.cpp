@@ -178,7 +178,7 @@ struct Case {
   Setup setup;  // writes the inputs; returns the system and the arguments
   int exit_code;
   std::string message;         // a regex of the output
-  std::string max_file_bytes;  // FF_MAX_FILE_BYTES for this case ("" for the default)
+  std::string max_file_bytes;  // FF_MAX_FILE_BYTES: "" the environment's, "default" none
 };
 
 const std::string kLin = "    <ssd:Elements>\n" + tst::component_xml("g", "Gain.fmu", {}) +
@@ -281,7 +281,8 @@ const std::vector<Case>& cases() {
          e.push_back({'z', "resources/bomb.bin", "80000000"});
          return e;
        }),
-       kFmu, "entry 'resources/bomb\\.bin' has 80000000 bytes, more than the limit of 67108864"},
+       kFmu, "entry 'resources/bomb\\.bin' has 80000000 bytes, more than the limit of 67108864",
+       "default"},
       {"FmuBinaryMissing", bad_fmu([](const fs::path& d) {
          return without(gain_entries(d), "binaries/linux64/Gain.so");
        }),
@@ -486,13 +487,14 @@ TEST_P(MalformedInput, EndsWithItsExitCodeAndMessage) {
   const char* old_tmp = std::getenv("TMPDIR");
   const std::string saved_tmp = old_tmp != nullptr ? old_tmp : "";
   ::setenv("TMPDIR", tmp.c_str(), 1);
-  // The case's limit, or the default one (whatever the environment of the test run says).
+  // The case's limit: its own, the default ("default", whatever the test run's environment
+  // says), or the environment's ("").
   const char* old_max = std::getenv("FF_MAX_FILE_BYTES");
   const std::string saved_max = old_max != nullptr ? old_max : "";
-  if (!c.max_file_bytes.empty())
-    ::setenv("FF_MAX_FILE_BYTES", c.max_file_bytes.c_str(), 1);
-  else
+  if (c.max_file_bytes == "default")
     ::unsetenv("FF_MAX_FILE_BYTES");
+  else if (!c.max_file_bytes.empty())
+    ::setenv("FF_MAX_FILE_BYTES", c.max_file_bytes.c_str(), 1);
   const tst::CommandResult r = tst::run_flexflight(a);
   if (old_max != nullptr)
     ::setenv("FF_MAX_FILE_BYTES", saved_max.c_str(), 1);

@@ -58,9 +58,13 @@ TEST(FmuSchema, BinariesExportFmi2OnlyAndAreSelfContained) {
     while (std::getline(needed, line)) {
       if (line.find("(NEEDED)") == std::string::npos) continue;
       ++n_needed;
-      const bool libc = line.find("[libc.so.6]") != std::string::npos ||
-                        line.find("[libm.so.6]") != std::string::npos ||
-                        line.find("[ld-linux-x86-64.so.2]") != std::string::npos;
+      bool libc = line.find("[libc.so.6]") != std::string::npos ||
+                  line.find("[libm.so.6]") != std::string::npos ||
+                  line.find("[ld-linux-x86-64.so.2]") != std::string::npos;
+#ifdef FF_SANITIZED_BUILD  // the sanitizers' run-time libraries, in their build only
+      libc = libc || line.find("[libasan.so") != std::string::npos ||
+             line.find("[libubsan.so") != std::string::npos;
+#endif
       EXPECT_TRUE(libc) << line;
     }
     EXPECT_GT(n_needed, 0);
