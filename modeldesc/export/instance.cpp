@@ -206,12 +206,11 @@ const md::ScalarVariable& Instance::variable(fmi2ValueReference vr, md::VarType 
   return *v;
 }
 
-double* Instance::real_storage(fmi2ValueReference vr, const md::ScalarVariable*& var) const {
+std::pair<const md::ScalarVariable*, double*> Instance::real_variable(fmi2ValueReference vr) const {
   const auto [v, storage] = model_->variables().lookup(vr);
   if (v == nullptr || v->type != md::VarType::Real)
     variable(vr, md::VarType::Real);  // throws, naming the reference and its type
-  var = v;
-  return static_cast<double*>(storage);
+  return {v, static_cast<double*>(storage)};
 }
 
 void Instance::check_settable(const md::ScalarVariable& v) const {
@@ -268,8 +267,7 @@ void Instance::refresh_outputs() {
 void Instance::get_real(const fmi2ValueReference vr[], std::size_t n, fmi2Real value[]) {
   FF_CHECK_ARRAYS(n, vr, value);
   refresh_outputs();
-  const md::ScalarVariable* v = nullptr;
-  for (std::size_t i = 0; i < n; ++i) value[i] = *real_storage(vr[i], v);
+  for (std::size_t i = 0; i < n; ++i) value[i] = *real_variable(vr[i]).second;
 }
 void Instance::get_integer(const fmi2ValueReference vr[], std::size_t n, fmi2Integer value[]) {
   FF_CHECK_ARRAYS(n, vr, value);
@@ -298,14 +296,13 @@ void Instance::get_string(const fmi2ValueReference vr[], std::size_t n, fmi2Stri
 
 void Instance::set_real(const fmi2ValueReference vr[], std::size_t n, const fmi2Real value[]) {
   FF_CHECK_ARRAYS(n, vr, value);
-  const md::ScalarVariable* v = nullptr;
-  for (std::size_t i = 0; i < n; ++i) {
-    real_storage(vr[i], v);
-    check_settable(*v);
-    const std::string problem = md::VariableTable::check_real(*v, value[i]);
+  for (std::size_t i = 0; i < n; ++i) {  // all checked before any is set
+    const md::ScalarVariable& v = *real_variable(vr[i]).first;
+    check_settable(v);
+    const std::string problem = md::VariableTable::check_real(v, value[i]);
     if (!problem.empty()) throw UsageError(problem);
   }
-  for (std::size_t i = 0; i < n; ++i) *real_storage(vr[i], v) = value[i];
+  for (std::size_t i = 0; i < n; ++i) *real_variable(vr[i]).second = value[i];
   outputs_stale_ = n > 0 || outputs_stale_;
 }
 void Instance::set_integer(const fmi2ValueReference vr[], std::size_t n,

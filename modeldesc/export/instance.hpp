@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ff::fmi {
@@ -91,8 +92,8 @@ class Instance final : public Logger {
  private:
   void create_model();
   const md::ScalarVariable& variable(fmi2ValueReference vr, md::VarType type) const;
-  // The variable's value, checked as variable() does (one lookup).
-  double* real_storage(fmi2ValueReference vr, const md::ScalarVariable*& var) const;
+  // A Real variable and its value, checked as variable() does, in one lookup.
+  std::pair<const md::ScalarVariable*, double*> real_variable(fmi2ValueReference vr) const;
   void check_settable(const md::ScalarVariable& v) const;
   void refresh_outputs();
   void check_enumeration(const md::ScalarVariable& v, int value) const;

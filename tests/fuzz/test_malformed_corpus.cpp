@@ -13,6 +13,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <regex>
 #include <set>
 
@@ -166,6 +167,30 @@ auto link_to(const std::string& target, const std::string& name,
 }
 
 using Setup = std::function<std::vector<std::string>(const fs::path& dir)>;
+
+// Sets (or, with nullopt, unsets) an environment variable for its lifetime, then restores it.
+class ScopedEnv {
+ public:
+  ScopedEnv(std::string name, const std::optional<std::string>& value) : name_(std::move(name)) {
+    if (const char* old = std::getenv(name_.c_str()); old != nullptr) saved_ = old;
+    if (value)
+      ::setenv(name_.c_str(), value->c_str(), 1);
+    else
+      ::unsetenv(name_.c_str());
+  }
+  ~ScopedEnv() {
+    if (saved_)
+      ::setenv(name_.c_str(), saved_->c_str(), 1);
+    else
+      ::unsetenv(name_.c_str());
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  std::string name_;
+  std::optional<std::string> saved_;
+};
 
 struct Case {
   Case(std::string n, Setup s, int code, std::string m, std::string bytes = "")
@@ -484,26 +509,15 @@ TEST_P(MalformedInput, EndsWithItsExitCodeAndMessage) {
   // The command's temporary folders go to a private TMPDIR that must end empty.
   const fs::path tmp = dir.path() / "tmp";
   fs::create_directory(tmp);
-  const char* old_tmp = std::getenv("TMPDIR");
-  const std::string saved_tmp = old_tmp != nullptr ? old_tmp : "";
-  ::setenv("TMPDIR", tmp.c_str(), 1);
-  // The case's limit: its own, the default ("default", whatever the test run's environment
-  // says), or the environment's ("").
-  const char* old_max = std::getenv("FF_MAX_FILE_BYTES");
-  const std::string saved_max = old_max != nullptr ? old_max : "";
+  const ScopedEnv tmpdir("TMPDIR", tmp.string());
+  // The case's limit: its own, the default ("default": none set, whatever the test run's
+  // environment says), or the environment's ("").
+  std::optional<ScopedEnv> limit;
   if (c.max_file_bytes == "default")
-    ::unsetenv("FF_MAX_FILE_BYTES");
+    limit.emplace("FF_MAX_FILE_BYTES", std::nullopt);
   else if (!c.max_file_bytes.empty())
-    ::setenv("FF_MAX_FILE_BYTES", c.max_file_bytes.c_str(), 1);
+    limit.emplace("FF_MAX_FILE_BYTES", c.max_file_bytes);
   const tst::CommandResult r = tst::run_flexflight(a);
-  if (old_max != nullptr)
-    ::setenv("FF_MAX_FILE_BYTES", saved_max.c_str(), 1);
-  else
-    ::unsetenv("FF_MAX_FILE_BYTES");
-  if (saved_tmp.empty())
-    ::unsetenv("TMPDIR");
-  else
-    ::setenv("TMPDIR", saved_tmp.c_str(), 1);
   if (std::getenv("FF_CORPUS_PRINT") != nullptr) std::printf("%s", r.output.c_str());
   EXPECT_EQ(r.exit_code, c.exit_code) << r.output;
   EXPECT_TRUE(std::regex_search(r.output, std::regex(c.message)))

@@ -7,7 +7,8 @@
 namespace ff::master {
 
 namespace {
-constexpr std::size_t kBlock = 1 << 16;
+// A block goes to the writer at this many values (64 KiB of doubles).
+constexpr std::size_t kBlockValues = 8192;
 
 // CSV field: quoted when it holds a comma, quote or line break.
 std::string csv_field(const std::string& s) {
@@ -120,7 +121,7 @@ void CsvRecorder::record(double t, bool refresh) {
   }
   ++block_.rows;
   ++rows_;
-  if (block_.reals.size() + 8 * block_.texts.size() >= kBlock / 8) hand_over();
+  if (block_.reals.size() + block_.texts.size() >= kBlockValues) hand_over();
 }
 
 void CsvRecorder::hand_over() {
