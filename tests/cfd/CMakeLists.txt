@@ -38,9 +38,10 @@ if(ff_gci_python)
     LABELS unit TIMEOUT 60)
   set_tests_properties(cfd_components PROPERTIES SKIP_RETURN_CODE 77)
 endif()
-# The 10 degree cone at Mach 3, alpha = 2 deg, on the tetrahedral family geo/cone3d.geo against
-# Stone's first-order theory (issue 14): a mesh pair in CI (about 90 s on 2 loaded cores), the
-# studies (regenerated levels 0-3 and a nested family by element splitting) as a long test.
+# The 10 degree cone at Mach 3, alpha = 2 deg, against Stone's first-order theory (issue 14):
+# mesh pairs of the tetrahedral geo/cone3d.geo and the structured geo/cone3d_structured.geo in
+# CI (about 70 s on 2 loaded cores); the study (structured levels 0-4; the tetrahedral families
+# with FF_CONE_TET_FAMILIES=1) as a long test.
 ff_add_gtest(cfd_cone_incidence SOURCES test_cone_incidence.cpp LIBRARIES ff_cfd
   LABELS validation TIMEOUT 300)
 ff_add_gtest(cfd_cone_incidence_study SOURCES test_cone_incidence_study.cpp LIBRARIES ff_cfd

@@ -1,7 +1,10 @@
 #pragma once
-// The 10 degree cone at Mach 3 and small incidence on the tetrahedral family
-// tests/cfd/geo/cone3d.geo (level n: cell size h0 / 1.26^n): steady second-order solution and
-// the wall-pressure measurements compared with Stone's first-order theory (conical_flow.hpp).
+// The 10 degree cone at Mach 3 and small incidence, on one of two families: the tetrahedral
+// tests/cfd/geo/cone3d.geo (level n: cell size h0 / 1.26^n, the whole cone) or the structured
+// conical grid tests/cfd/geo/cone3d_structured.geo (level n: every spacing h0 / 2^(n/2), the
+// half y <= 0 with a symmetry plane; the loads below are doubled for it). Steady second-order
+// solution and the wall-pressure measurements compared with Stone's first-order theory
+// (conical_flow.hpp).
 //
 // Axes: mesh x along the cone axis (apex at the origin), free stream V (cos a, 0, sin a), so
 // the windward ray is -z; phi = atan2(y, -z) (phi = 0 windward, as in conical_flow.hpp).
@@ -37,6 +40,8 @@ struct ConeIncidenceCase {
   int threads = 2;
   /// Nested family: level n split this many times (cell size / 2^split), see cone3d.geo.
   int split = 0;
+  /// The structured family cone3d_structured.geo instead of cone3d.geo (split must be 0).
+  bool structured = false;
   /// Venkatakrishnan's K (the solver's default unless set); <= 0 runs without the limiter.
   double venkat_k = SpatialOptions{}.venkat_k;
 };
@@ -49,6 +54,7 @@ struct PressureFit {
 
 struct ConeIncidenceRun {
   int level = 0, split = 0, cells = 0, wall_faces = 0;
+  bool half_mesh = false;  ///< the mesh is the half y <= 0 (a `symmetry` patch); loads doubled
   double alpha = 0;  ///< rad
   int iterations = 0;
   double orders = 0;
@@ -69,8 +75,12 @@ namespace cone_incidence {
 
 /// Level n of cone3d.geo split `split` times (gmsh meshes and refines inside the .geo, so
 /// without -3, which would mesh again); split 0 is mesh_from_geo.
-inline std::string mesh(int level, int split, double cone_deg) {
+inline std::string mesh(int level, int split, double cone_deg, bool structured) {
   const std::string tag = "n" + std::to_string(level) + "s" + std::to_string(split);
+  if (structured) {
+    if (split != 0) throw std::invalid_argument("cone3d_structured.geo has no split levels");
+    return mesh_from_geo("cone3d_structured", {{"n", level}, {"cone", cone_deg}}, tag, true);
+  }
   if (split == 0) return mesh_from_geo("cone3d", {{"n", level}, {"cone", cone_deg}}, tag);
   const std::string src = env("FF_SOURCE_DIR") + "/tests/cfd/geo/cone3d.geo";
   const std::string out = (std::filesystem::current_path() / ("cone3d_" + tag + ".msh")).string();
@@ -85,6 +95,7 @@ inline std::string mesh(int level, int split, double cone_deg) {
 inline PressureFit fit(const Mesh& mesh, const std::vector<double>& pb, double p_inf, double q,
                        double lo, double hi) {
   const Patch& wall = mesh.patches[static_cast<std::size_t>(mesh.patch_index("wall"))];
+  const bool half_mesh = mesh.patch_index("symmetry") >= 0;
   Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
   Eigen::Vector4d b = Eigen::Vector4d::Zero();
   PressureFit out;
@@ -93,11 +104,16 @@ inline PressureFit fit(const Mesh& mesh, const std::vector<double>& pb, double p
   for (int f = wall.first_face; f < wall.first_face + wall.num_faces; ++f) {
     const Vec3& c = mesh.face_centroid[f];
     if (c[0] < lo || c[0] > hi) continue;
-    const double phi = std::atan2(c[1], -c[2]);
-    const Eigen::Vector4d basis(1.0, std::cos(phi), std::sin(phi), std::cos(2.0 * phi));
     const double cp = (pb[static_cast<std::size_t>(f - mesh.num_interior_faces())] - p_inf) / q;
-    m += mesh.face_area[f] * basis * basis.transpose();
-    b += mesh.face_area[f] * cp * basis;
+    // On a half mesh each face stands for itself and its mirror image (phi -> -phi), so the
+    // fit is over the whole circle there too (and its sin phi part is zero by construction).
+    for (int copy = 0; copy < (half_mesh ? 2 : 1); ++copy) {
+      const double sign = copy == 0 ? 1.0 : -1.0;
+      const double phi = std::atan2(sign * c[1], -c[2]);
+      const Eigen::Vector4d basis(1.0, std::cos(phi), std::sin(phi), std::cos(2.0 * phi));
+      m += mesh.face_area[f] * basis * basis.transpose();
+      b += mesh.face_area[f] * cp * basis;
+    }
     ++out.faces;
   }
   const Eigen::Vector4d a = m.ldlt().solve(b);
@@ -113,7 +129,7 @@ inline PressureFit fit(const Mesh& mesh, const std::vector<double>& pb, double p
 /// Meshes level n of cone3d.geo, runs the steady solution and measures.
 inline ConeIncidenceRun run_cone_incidence(int level, const ConeIncidenceCase& k = {}) {
   constexpr double deg = std::numbers::pi / 180.0;
-  const std::string msh = cone_incidence::mesh(level, k.split, k.cone_deg);
+  const std::string msh = cone_incidence::mesh(level, k.split, k.cone_deg, k.structured);
   const Mesh mesh = Mesh::read(msh);
   Gas gas;
   gas.gamma = k.gamma;
@@ -162,12 +178,17 @@ inline ConeIncidenceRun run_cone_incidence(int level, const ConeIncidenceCase& k
   // Whole-wall loads; face normals point out of the fluid, into the body.
   const Patch& wall = mesh.patches[static_cast<std::size_t>(mesh.patch_index("wall"))];
   run.wall_faces = wall.num_faces;
+  run.half_mesh = mesh.patch_index("symmetry") >= 0;
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
   for (int f = wall.first_face; f < wall.first_face + wall.num_faces; ++f) {
     const double dp = pb[static_cast<std::size_t>(f - mesh.num_interior_faces())] - p_inf;
     const Vec3 df = dp * mesh.face_area[f] * mesh.face_normal[f];
     force += df;
     moment += mesh.face_centroid[f].cross(df);
+  }
+  if (run.half_mesh) {  // the mirror half y >= 0 adds the same Fz and My (and cancels Fy, Mx, Mz)
+    force *= 2.0;
+    moment *= 2.0;
   }
   const double radius = std::tan(k.cone_deg * deg);  // L = 1
   const double base = std::numbers::pi * radius * radius;

@@ -6,7 +6,8 @@
 // measured; cfd_cone_incidence_study runs the whole family.
 //
 // Bounds (fractions of the reference), each wider than issue 14's 1 % goal for the finest mesh
-// of the study, from this pair's convergence. Measured (Release, 2 threads): level 0 / level 1
+// of the study, from this pair's convergence. The second test does the same on levels 0 and 1
+// of the structured family cone3d_structured.geo (the study's family; bounds below it). Measured (Release, 2 threads): level 0 / level 1
 // errors Cp0 -0.29 / -0.41 %, Cp1 -0.03 / +0.17 %, CN/alpha -0.78 / +0.14 %, Cp1-based CN/alpha
 // -0.03 / +0.17 %, x_cp -0.43 / -0.16 %. With r = (162k/82k)^(1/3) = 1.255 and the formal order
 // 2, the GCI of level 1, 1.25 |f1 - f0| / (r^2 - 1), is 0.24 % (Cp0), 0.41 % (Cp1), 2.0 %
@@ -74,6 +75,35 @@ TEST(CfdConeIncidence, StoneMach3Cone10Alpha2) {
   std::fflush(stdout);
   check_level(coarse, ref);
   check_level(fine, ref);
+}
+
+// Levels 0 and 1 of the structured conical grid (28,000 and 79,520 cells, the half cone),
+// measured (Release, 2 threads): errors Cp0 -0.37 / -0.20 %, Cp1 -0.31 / -0.11 %, CN/alpha
+// -0.34 / -0.13 %, x_cp -0.08 / -0.06 %. r = sqrt(2), so the pair's GCI with p = 2,
+// 1.25 |f1 / f0 - 1| / (r^2 - 1), is at most 0.3 %: every bound 1.5 % (1 % + that, rounded up
+// to the half per cent), CN/alpha over the whole wall included (no outlet-row error on this
+// grid). The sin phi part is zero by construction on the half mesh (the fit mirrors it).
+TEST(CfdConeIncidence, StoneMach3Cone10Alpha2Structured) {
+  const test::StoneCone ref = test::stone_cone(3.0, 10.0 * kDeg, 1.4);
+  test::ConeIncidenceCase setup;
+  setup.structured = true;
+  for (int level : {0, 1}) {
+    const test::ConeIncidenceRun r = test::run_cone_incidence(level, setup);
+    test::print_cone_incidence(r, ref);
+    SCOPED_TRACE("structured level " + std::to_string(level));
+    EXPECT_TRUE(r.half_mesh);
+    EXPECT_TRUE(r.converged);
+    EXPECT_GE(r.orders, kMinOrders);
+    EXPECT_NEAR(r.band.a0 / ref.cp0, 1.0, kPressureBound) << "Cp0";
+    EXPECT_NEAR(r.cp1 / ref.cp1, 1.0, kPressureBound) << "Cp1";
+    EXPECT_NEAR(r.CN_alpha / ref.CN_alpha, 1.0, kPressureBound) << "CN/alpha";
+    EXPECT_NEAR(r.x_cp / ref.x_cp, 1.0, kPressureBound) << "x_cp";
+    for (const test::PressureFit& h : r.half) {
+      EXPECT_NEAR(h.a0 / ref.cp0, 1.0, kPressureBound) << "Cp0, x in " << h.x_lo << "-" << h.x_hi;
+      EXPECT_NEAR(h.a1 / r.alpha / ref.cp1, 1.0, kPressureBound)
+          << "Cp1, x in " << h.x_lo << "-" << h.x_hi;
+    }
+  }
 }
 
 }  // namespace

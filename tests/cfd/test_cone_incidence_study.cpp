@@ -1,9 +1,12 @@
-// Grid-convergence studies of the 10 degree cone at Mach 3, alpha = 2 deg (issue 14), two
-// families of cone3d.geo (tetrahedra):
-//  - Regenerated: levels 0..3, each meshed anew by gmsh with the cell size h0 / 1.26^n (cells x 2
-//    a level; FF_CONE_LEVELS, e.g. "0 1 2 3 4", picks others);
-//  - Nested: level -3 split 0, 1, 2 times (every tet into 8, cell size / 2 a split;
-//    FF_CONE_SPLITS, e.g. "0 1", picks others), so the meshes differ only by refinement.
+// Grid-convergence studies of the 10 degree cone at Mach 3, alpha = 2 deg (issue 14):
+//  - Structured (the study that checks the goals): levels 0..4 of cone3d_structured.geo, the
+//    half cone meshed as a structured conical grid, every spacing h0 / 2^(n/2) (cells x 2.83 a
+//    level; FF_CONE_LEVELS, e.g. "0 1 2 3", picks others);
+//  - two tetrahedral families of cone3d.geo, run only with FF_CONE_TET_FAMILIES=1 (each mesh
+//    is a new Delaunay mesh whose random error hides the trend, so they cannot give an order;
+//    fmu_flow/cfd/README.md, Grid convergence): Regenerated, levels 0..3 meshed anew with the
+//    cell size h0 / 1.26^n (FF_CONE_TET_LEVELS), and Nested, level -3 split 0, 1, 2 times
+//    (every tet into 8, cell size / 2 a split; FF_CONE_SPLITS).
 // FF_CONE_ALPHA sets another angle of attack (deg), FF_CONE_VENKAT_K the limiter's K (0: no
 // limiter). For each: every mesh's measurements against
 // Stone's first-order theory (cone_incidence.hpp), the study CSV <family>_study.csv (h from the
@@ -17,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
 
 #include "cone_incidence.hpp"
 
@@ -38,9 +42,11 @@ double observed_order(double f1, double f2, double f3, double r) {
 }
 
 /// Runs the meshes (level, split), writes and prints the study and checks the goals.
-void study(const std::string& family, const std::vector<std::pair<int, int>>& meshes) {
+void study(const std::string& family, const std::vector<std::pair<int, int>>& meshes,
+           bool structured) {
   const test::StoneCone ref = test::stone_cone(3.0, 10.0 * kDeg, 1.4);
   test::ConeIncidenceCase setup;
+  setup.structured = structured;
   if (const char* a = std::getenv("FF_CONE_ALPHA")) setup.alpha_deg = std::atof(a);
   if (const char* k = std::getenv("FF_CONE_VENKAT_K")) setup.venkat_k = std::atof(k);
   std::cout << family << " family, alpha " << setup.alpha_deg << " deg\n";
@@ -96,16 +102,29 @@ void study(const std::string& family, const std::vector<std::pair<int, int>>& me
   EXPECT_LE(p_cn, 2.4);
 }
 
-TEST(CfdConeIncidence, RegeneratedFamily) {
+TEST(CfdConeIncidence, StructuredFamily) {
   std::vector<std::pair<int, int>> meshes;
-  for (int n : numbers("FF_CONE_LEVELS", "0 1 2 3")) meshes.emplace_back(n, 0);
-  study("cone_incidence", meshes);
+  for (int n : numbers("FF_CONE_LEVELS", "0 1 2 3 4")) meshes.emplace_back(n, 0);
+  study("cone_incidence_structured", meshes, true);
+}
+
+bool tet_families() {
+  const char* v = std::getenv("FF_CONE_TET_FAMILIES");
+  return v != nullptr && std::string(v) == "1";
+}
+
+TEST(CfdConeIncidence, RegeneratedFamily) {
+  if (!tet_families()) GTEST_SKIP() << "tetrahedral families run with FF_CONE_TET_FAMILIES=1";
+  std::vector<std::pair<int, int>> meshes;
+  for (int n : numbers("FF_CONE_TET_LEVELS", "0 1 2 3")) meshes.emplace_back(n, 0);
+  study("cone_incidence", meshes, false);
 }
 
 TEST(CfdConeIncidence, NestedFamily) {
+  if (!tet_families()) GTEST_SKIP() << "tetrahedral families run with FF_CONE_TET_FAMILIES=1";
   std::vector<std::pair<int, int>> meshes;
   for (int s : numbers("FF_CONE_SPLITS", "0 1 2")) meshes.emplace_back(-3, s);
-  study("cone_incidence_nested", meshes);
+  study("cone_incidence_nested", meshes, false);
 }
 
 }  // namespace

@@ -2,7 +2,8 @@ If (!Exists(h)) h = 0.02; EndIf
 If (!Exists(cone)) cone = 10; EndIf
 If (!Exists(outer)) outer = 32; EndIf
 If (!Exists(xs)) xs = 0; EndIf
-tc = cone * Pi / 180; to = outer * Pi / 180; L = 1; dphi = 2 * Pi / 180;
+If (!Exists(sector)) sector = 2; EndIf  // the slice's angle, degrees
+tc = cone * Pi / 180; to = outer * Pi / 180; L = 1; dphi = sector * Pi / 180;
 Point(1) = {xs, xs * Tan(tc), 0, h};
 Point(2) = {L, L * Tan(tc), 0, h};
 Point(3) = {L, L * Tan(to), 0, h};
