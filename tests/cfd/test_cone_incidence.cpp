@@ -32,16 +32,21 @@ constexpr double kPressureBound = 0.015;  // Cp0, Cp1, Cp1-based CN/alpha, x_cp
 constexpr double kForceBound = 0.03;      // CN/alpha over the whole wall
 constexpr double kMinOrders = 6.0;
 
-void check_level(const test::ConeIncidenceRun& r, const test::StoneCone& ref) {
-  SCOPED_TRACE("level " + std::to_string(r.level));
+/// The bounds of one level; force_bound for the whole wall's CN/alpha.
+void check_level(const test::ConeIncidenceRun& r, const test::StoneCone& ref,
+                 double force_bound = kForceBound) {
+  SCOPED_TRACE((r.half_mesh ? "structured level " : "level ") + std::to_string(r.level));
   EXPECT_TRUE(r.converged);
   EXPECT_GE(r.orders, kMinOrders);
   EXPECT_NEAR(r.band.a0 / ref.cp0, 1.0, kPressureBound) << "Cp0";
   EXPECT_NEAR(r.cp1 / ref.cp1, 1.0, kPressureBound) << "Cp1";
   EXPECT_NEAR(r.CN_alpha_band / ref.CN_alpha, 1.0, kPressureBound) << "CN/alpha from Cp1";
-  EXPECT_NEAR(r.CN_alpha / ref.CN_alpha, 1.0, kForceBound) << "CN/alpha";
+  EXPECT_NEAR(r.CN_alpha / ref.CN_alpha, 1.0, force_bound) << "CN/alpha";
   EXPECT_NEAR(r.x_cp / ref.x_cp, 1.0, kPressureBound) << "x_cp";
-  EXPECT_LT(std::abs(r.band.b1), 0.01 * std::abs(r.band.a1)) << "sin phi part";
+  // On a half mesh the fit mirrors the faces, so its sin phi part is zero by construction.
+  if (!r.half_mesh) {
+    EXPECT_LT(std::abs(r.band.b1), 0.01 * std::abs(r.band.a1)) << "sin phi part";
+  }
   for (const test::PressureFit& h : r.half) {
     EXPECT_NEAR(h.a0 / ref.cp0, 1.0, kPressureBound) << "Cp0 on x in " << h.x_lo << "-" << h.x_hi;
     EXPECT_NEAR(h.a1 / r.alpha / ref.cp1, 1.0, kPressureBound)
@@ -90,19 +95,8 @@ TEST(CfdConeIncidence, StoneMach3Cone10Alpha2Structured) {
   for (int level : {0, 1}) {
     const test::ConeIncidenceRun r = test::run_cone_incidence(level, setup);
     test::print_cone_incidence(r, ref);
-    SCOPED_TRACE("structured level " + std::to_string(level));
     EXPECT_TRUE(r.half_mesh);
-    EXPECT_TRUE(r.converged);
-    EXPECT_GE(r.orders, kMinOrders);
-    EXPECT_NEAR(r.band.a0 / ref.cp0, 1.0, kPressureBound) << "Cp0";
-    EXPECT_NEAR(r.cp1 / ref.cp1, 1.0, kPressureBound) << "Cp1";
-    EXPECT_NEAR(r.CN_alpha / ref.CN_alpha, 1.0, kPressureBound) << "CN/alpha";
-    EXPECT_NEAR(r.x_cp / ref.x_cp, 1.0, kPressureBound) << "x_cp";
-    for (const test::PressureFit& h : r.half) {
-      EXPECT_NEAR(h.a0 / ref.cp0, 1.0, kPressureBound) << "Cp0, x in " << h.x_lo << "-" << h.x_hi;
-      EXPECT_NEAR(h.a1 / r.alpha / ref.cp1, 1.0, kPressureBound)
-          << "Cp1, x in " << h.x_lo << "-" << h.x_hi;
-    }
+    check_level(r, ref, kPressureBound);
   }
 }
 
