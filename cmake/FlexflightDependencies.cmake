@@ -68,6 +68,21 @@ endif()
 
 find_package(Threads REQUIRED)
 
+# The CFD solver's domain decomposition (fmu_flow/cfd, library ff_cfd_mpi): MPI for the ranks,
+# METIS for the partitions. ff_cfd itself and the FMUs do not link either.
+find_package(MPI COMPONENTS CXX QUIET)
+if(NOT MPI_CXX_FOUND OR NOT MPIEXEC_EXECUTABLE)
+  ff_missing("MPI (OpenMPI: mpi.h, libmpi, mpirun)" "libopenmpi-dev openmpi-bin")
+endif()
+find_path(FF_METIS_INCLUDE_DIR metis.h)
+find_library(FF_METIS_LIBRARY metis)
+if(NOT FF_METIS_INCLUDE_DIR OR NOT FF_METIS_LIBRARY)
+  ff_missing("METIS 5" libmetis-dev)
+endif()
+add_library(ff_metis INTERFACE)
+target_include_directories(ff_metis SYSTEM INTERFACE ${FF_METIS_INCLUDE_DIR})
+target_link_libraries(ff_metis INTERFACE ${FF_METIS_LIBRARY})
+
 option(FF_BUILD_TESTS "Build the test suite" ON)
 option(FF_BUILD_BENCHMARKS "Build the benchmarks" ON)
 if(FF_BUILD_TESTS)
