@@ -49,3 +49,26 @@ function(ff_add_command_test name)
   add_test(NAME ${name} COMMAND ${ARG_COMMAND})
   ff_set_test_properties(${name} "${ARG_TIMEOUT}" "${ARG_LABELS}" "${ARG_ENVIRONMENT}")
 endfunction()
+
+# ff_add_mpi_gtest(<name> RANKS <n>... SOURCES ... [LIBRARIES ...] LABELS <label>... [TIMEOUT s]
+#                  [ENVIRONMENT VAR=value ...])
+# One GoogleTest executable whose main starts MPI (SOURCES bring it, e.g.
+# tests/cfd/mpi_test_main.cpp), run by mpirun as one CTest test per rank count, <name>_np<n>.
+# mpirun gets --oversubscribe (ranks may exceed the cores) and --allow-run-as-root (CI runs as
+# root); each test reserves its ranks as CTest processors.
+function(ff_add_mpi_gtest name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "RANKS;SOURCES;LIBRARIES;LABELS;ENVIRONMENT" ${ARGN})
+  if(NOT ARG_LABELS OR NOT ARG_RANKS)
+    message(FATAL_ERROR "ff_add_mpi_gtest(${name}): RANKS and LABELS are required")
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest MPI::MPI_CXX ${ARG_LIBRARIES})
+  ff_target_warnings(${name})
+  foreach(n ${ARG_RANKS})
+    add_test(NAME ${name}_np${n}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe
+        --allow-run-as-root ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> --gtest_color=no)
+    ff_set_test_properties(${name}_np${n} "${ARG_TIMEOUT}" "${ARG_LABELS}" "${ARG_ENVIRONMENT}")
+    set_tests_properties(${name}_np${n} PROPERTIES PROCESSORS ${n})
+  endforeach()
+endfunction()

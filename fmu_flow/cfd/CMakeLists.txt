@@ -1,4 +1,5 @@
-# ff_cfd: cell-centred finite-volume Euler solver (no FMI code here).
+# ff_cfd: cell-centred finite-volume Euler solver (no FMI code here, and no MPI: the Flow FMU
+# links it and carries only libc and libm as dependencies).
 add_library(ff_cfd
   src/msh_reader.cpp
   src/mesh.cpp
@@ -18,6 +19,7 @@ add_library(ff_cfd
   src/forces.cpp
   src/vtk_writer.cpp
   src/config.cpp
+  src/history_writer.cpp
   src/case_runner.cpp
   src/sweep.cpp
   src/thread_pool.cpp
@@ -29,6 +31,18 @@ target_link_libraries(ff_cfd PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(ff_cfd PUBLIC cxx_std_20)
 ff_target_warnings(ff_cfd)
 
+# ff_cfd_mpi: domain decomposition (METIS partitions, subdomains with halos) and the MPI
+# coupling of the partitions' solvers (halo exchange, reductions, the distributed case).
+add_library(ff_cfd_mpi
+  src/cell_partition.cpp
+  src/subdomain.cpp
+  src/halo_exchange.cpp
+  src/mpi_coupling.cpp
+  src/mpi_session.cpp
+  src/distributed_case.cpp)
+target_link_libraries(ff_cfd_mpi PUBLIC ff_cfd MPI::MPI_CXX PRIVATE ff_metis)
+ff_target_warnings(ff_cfd_mpi)
+
 add_executable(flexflight-cfd app/main.cpp)
-target_link_libraries(flexflight-cfd PRIVATE ff_cfd CLI11::CLI11)
+target_link_libraries(flexflight-cfd PRIVATE ff_cfd_mpi CLI11::CLI11)
 ff_target_warnings(flexflight-cfd)

@@ -45,3 +45,7 @@ ff_add_gtest(cfd_cone_incidence SOURCES test_cone_incidence.cpp LIBRARIES ff_cfd
   LABELS validation TIMEOUT 300)
 ff_add_gtest(cfd_cone_incidence_study SOURCES test_cone_incidence_study.cpp LIBRARIES ff_cfd
   LABELS validation long TIMEOUT 7200 ENVIRONMENT FF_GCI_PYTHON=${ff_gci_python})
+# Domain decomposition (issue 16): METIS partitions and subdomains in one process; the halo
+# exchange and the distributed residual under mpirun (ranks given; mpirun --oversubscribe).
+ff_add_gtest(cfd_cell_partition SOURCES test_cell_partition.cpp LIBRARIES ff_cfd_mpi LABELS unit
+  TIMEOUT 60)

@@ -1,9 +1,54 @@
-// flexflight-cfd: runs a CFD case (or a sweep) from a config file.
+// flexflight-cfd: runs a CFD case (or a sweep) from a config file; under mpirun with several
+// ranks, a steady case on a partitioned mesh (distributed_case.hpp).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <ostream>
 
 #include <flexflight/cfd/case_runner.hpp>
+#include <flexflight/cfd/distributed_case.hpp>
+#include <flexflight/cfd/mpi_session.hpp>
 #include <flexflight/cfd/sweep.hpp>
+
+namespace {
+
+ff::cfd::CaseSetup read_setup(const std::string& config_path,
+                              const std::vector<std::string>& overrides, int threads) {
+  ff::cfd::Config config = ff::cfd::Config::from_file(config_path);
+  for (const std::string& kv : overrides) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw std::runtime_error("--set needs key=value: " + kv);
+    config.set(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  if (threads > 0) config.set("threads", std::to_string(threads));
+  return ff::cfd::read_case_setup(config);
+}
+
+// Several ranks: non-physical states and divergence stop every rank together (exit codes 2 and
+// 3, reported by rank 0); any other error may be one rank's alone, so it ends the job
+// (MPI_Abort) rather than leave the other ranks waiting.
+int run_distributed(int& argc, char**& argv, const std::string& config_path,
+                    const std::vector<std::string>& overrides, int threads) {
+  ff::cfd::MpiSession mpi(argc, argv);
+  std::ostream discard(nullptr);
+  std::ostream& log = mpi.rank() == 0 ? std::cout : discard;
+  try {
+    const ff::cfd::CaseSetup setup = read_setup(config_path, overrides, threads);
+    ff::cfd::run_distributed_case(setup, MPI_COMM_WORLD, log);
+  } catch (const ff::cfd::NonPhysicalStateError& e) {
+    if (mpi.rank() == 0) std::cerr << "flexflight-cfd: " << e.what() << '\n';
+    return 2;
+  } catch (const ff::cfd::DivergedError& e) {
+    if (mpi.rank() == 0) std::cerr << "flexflight-cfd: " << e.what() << '\n';
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "flexflight-cfd (rank " << mpi.rank() << " of " << mpi.size()
+              << "): " << e.what() << std::endl;
+    mpi.abort(1);
+  }
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"flexflight-cfd: steady/unsteady Euler solver (AUSM+, LU-SGS)"};
@@ -14,17 +59,13 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("-s,--set", overrides, "override a key: key=value (repeatable)");
-  app.add_option("-t,--threads", threads, "threads (overrides the case file)");
+  app.add_option("-t,--threads", threads, "threads (overrides the case file; per rank under mpirun)");
   CLI11_PARSE(app, argc, argv);
+  // One process (no launcher, or mpirun -np 1): the serial solver, no MPI call at all.
+  if (ff::cfd::launcher_ranks() > 1)
+    return run_distributed(argc, argv, config_path, overrides, threads);
   try {
-    ff::cfd::Config config = ff::cfd::Config::from_file(config_path);
-    for (const std::string& kv : overrides) {
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) throw std::runtime_error("--set needs key=value: " + kv);
-      config.set(kv.substr(0, eq), kv.substr(eq + 1));
-    }
-    if (threads > 0) config.set("threads", std::to_string(threads));
-    const ff::cfd::CaseSetup setup = ff::cfd::read_case_setup(config);
+    const ff::cfd::CaseSetup setup = read_setup(config_path, overrides, threads);
     if (!setup.sweep_mach.empty() || !setup.sweep_alpha_deg.empty()) {
       ff::cfd::run_sweep(setup, std::cout);
       std::cout << "wrote " << setup.output << "_sweep.csv and " << setup.output

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <ostream>
 
+#include <flexflight/cfd/history_writer.hpp>
 #include <flexflight/cfd/vtk_writer.hpp>
 
 namespace ff::cfd {
@@ -128,11 +129,7 @@ CaseResult run_case(const CaseSetup& s, const Mesh& mesh, ThreadPool& pool, std:
       << " faces\n";
   warn_about_the_gradient(s.spatial, mesh, log);
 
-  std::ofstream hist(s.output + "_history.csv");
-  if (!hist) throw std::runtime_error("cannot write " + s.output + "_history.csv");
-  hist << "iteration,time_step,time,seconds,res_rho,res_rhou,res_rhov,res_rhow,res_rhoE,relative,"
-          "cfl,CD,CL,CFx,CFy,CFz,CMx,CMy,CMz,first_order_cells\n"
-       << std::setprecision(10);
+  HistoryWriter hist(s.output + "_history.csv");
   const auto start = std::chrono::steady_clock::now();
   auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -143,17 +140,8 @@ CaseResult run_case(const CaseSetup& s, const Mesh& mesh, ThreadPool& pool, std:
     const ForceCoefficients f = integrate_forces(mesh, solver.spatial().boundary_pressure(), inf[4],
                                                  q_inf, alpha, beta, s.reference);
     result.forces = f;
-    hist << r.iteration << ',' << r.time_step << ',' << solver.time() << ',' << seconds();
-    for (int k = 0; k < 5; ++k) hist << ',' << r.residual[k];
-    hist << ',' << r.relative << ',' << r.cfl << ',' << f.cd << ',' << f.cl;
-    for (int k = 0; k < 3; ++k) hist << ',' << f.cf[k];
-    for (int k = 0; k < 3; ++k) hist << ',' << f.cm[k];
-    hist << ',' << r.first_order_cells << '\n';
-    if (r.iteration % 100 == 0) {
-      log << "iteration " << r.iteration << "  residual drop " << std::fixed << std::setprecision(2)
-          << -std::log10(r.relative) << "  CD " << std::setprecision(6) << f.cd << " CL " << f.cl
-          << std::defaultfloat << '\n';
-    }
+    hist.write(r, solver.time(), seconds(), f);
+    log_progress(log, r, f);
   };
   int iterations = 0;
   try {

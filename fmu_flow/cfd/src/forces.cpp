@@ -4,20 +4,27 @@
 
 namespace ff::cfd {
 
-ForceCoefficients integrate_forces(const Mesh& mesh, const std::vector<double>& boundary_pressure,
-                                   double p_inf, double q_inf, double alpha, double beta,
-                                   const ReferenceValues& ref) {
+namespace {
+// Force and moment of the wall faces whose owner is one of the cells [0, cells).
+ForceCoefficients wall_loads(const Mesh& mesh, const std::vector<double>& boundary_pressure,
+                             double p_inf, const ReferenceValues& ref, int cells) {
   ForceCoefficients out;
   const int ni = mesh.num_interior_faces();
   for (const Patch& p : mesh.patches) {
     if (p.type != BcType::SlipWall) continue;
     for (int f = p.first_face; f < p.first_face + p.num_faces; ++f) {
+      if (mesh.face_owner[f] >= cells) continue;
       const Vec3 df = (boundary_pressure[static_cast<std::size_t>(f - ni)] - p_inf) *
                       mesh.face_area[f] * mesh.face_normal[f];
       out.force += df;
       out.moment += (mesh.face_centroid[f] - ref.moment_center).cross(df);
     }
   }
+  return out;
+}
+
+void add_coefficients(ForceCoefficients& out, double q_inf, double alpha, double beta,
+                      const ReferenceValues& ref) {
   out.cf = out.force / (q_inf * ref.area);
   out.cm = out.moment / (q_inf * ref.area * ref.length);
   const Vec3 drag(std::cos(alpha) * std::cos(beta), std::sin(beta),
@@ -25,6 +32,28 @@ ForceCoefficients integrate_forces(const Mesh& mesh, const std::vector<double>& 
   const Vec3 lift(-std::sin(alpha), 0.0, std::cos(alpha));
   out.cd = out.cf.dot(drag);
   out.cl = out.cf.dot(lift);
+}
+}  // namespace
+
+ForceCoefficients integrate_forces(const Mesh& mesh, const std::vector<double>& boundary_pressure,
+                                   double p_inf, double q_inf, double alpha, double beta,
+                                   const ReferenceValues& ref) {
+  ForceCoefficients out = wall_loads(mesh, boundary_pressure, p_inf, ref, mesh.num_cells());
+  add_coefficients(out, q_inf, alpha, beta, ref);
+  return out;
+}
+
+ForceCoefficients integrate_forces(const Mesh& mesh, const std::vector<double>& boundary_pressure,
+                                   double p_inf, double q_inf, double alpha, double beta,
+                                   const ReferenceValues& ref, PartitionCoupling& coupling) {
+  ForceCoefficients out =
+      wall_loads(mesh, boundary_pressure, p_inf, ref, coupling.owned_cells());
+  double loads[6] = {out.force[0],  out.force[1],  out.force[2],
+                     out.moment[0], out.moment[1], out.moment[2]};
+  coupling.sum(loads);
+  out.force = Vec3(loads[0], loads[1], loads[2]);
+  out.moment = Vec3(loads[3], loads[4], loads[5]);
+  add_coefficients(out, q_inf, alpha, beta, ref);
   return out;
 }
 

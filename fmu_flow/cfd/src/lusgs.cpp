@@ -5,11 +5,12 @@
 
 namespace ff::cfd {
 
-LuSgs::LuSgs(const Mesh& mesh, const Gas& gas, int blocks, double omega)
+LuSgs::LuSgs(const Mesh& mesh, const Gas& gas, int blocks, double omega, int cells)
     : mesh_(mesh), gas_(gas), omega_(omega) {
-  const int nb = std::max(1, std::min(blocks, mesh.num_cells()));
+  const int n = cells >= 0 ? std::min(cells, mesh.num_cells()) : mesh.num_cells();
+  const int nb = std::max(1, std::min(blocks, n));
   for (int b = 0; b <= nb; ++b)
-    block_start_.push_back(static_cast<int>(static_cast<long long>(mesh.num_cells()) * b / nb));
+    block_start_.push_back(static_cast<int>(static_cast<long long>(n) * b / nb));
   // Far-field and outflow faces: their ghost state is built from the cell's own, so the face's
   // whole Jacobian acts on the cell and none of it on a neighbour: omega lambda, not half of it,
   // goes into the diagonal. With the half, cells with two or three far-field faces (the corners

@@ -31,6 +31,12 @@ NodeAverage::NodeAverage(const Mesh& mesh) : mesh_(mesh) {
   for (int c = 0; c < nc; ++c)
     for (int k = m.cell_node_start[c]; k < m.cell_node_start[c + 1]; ++k)
       entry_[fill[m.cell_nodes[k]]++] = c;
+  // A partition's cells in the whole mesh's order, so that its node values and weights are
+  // summed in the same order as on the whole mesh (bit-identical at its own cells' nodes).
+  if (!m.global_cell.empty())
+    for (std::size_t n = 0; n < nn; ++n)  // the node's cells so far: [start_[n], fill[n])
+      std::sort(entry_.begin() + start_[n], entry_.begin() + fill[n],
+                [&](int a, int b) { return m.global_cell[a] < m.global_cell[b]; });
   for (int f = ni; f < m.num_faces(); ++f)
     for (int k = m.face_node_start[f]; k < m.face_node_start[f + 1]; ++k)
       entry_[fill[m.face_nodes[k]]++] = nc + (f - ni);

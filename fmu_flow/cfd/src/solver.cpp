@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <sstream>
+#include <string>
 
 namespace ff::cfd {
 namespace {
@@ -17,13 +19,19 @@ double relative_residual(const Vec5& rms, const Vec5& first) {
 }
 
 Solver::Solver(const Mesh& mesh, const Gas& gas, const BoundaryConditions& bc,
-               const SpatialOptions& spatial, const SolverOptions& options, ThreadPool& pool)
+               const SpatialOptions& spatial, const SolverOptions& options, ThreadPool& pool,
+               PartitionCoupling* coupling)
     : mesh_(mesh),
       gas_(gas),
       options_(options),
       pool_(pool),
+      coupling_(coupling),
+      owned_(coupling != nullptr ? coupling->owned_cells() : mesh.num_cells()),
+      total_cells_(coupling != nullptr ? static_cast<double>(coupling->total_cells())
+                                       : static_cast<double>(mesh.num_cells())),
       spatial_(mesh, gas, bc, spatial, pool),
-      lusgs_(mesh, gas, options.blocks, options.omega) {
+      lusgs_(mesh, gas, options.blocks, options.omega, owned_) {
+  spatial_.set_coupling(coupling);
   diag_.resize(static_cast<std::size_t>(mesh.num_cells()));
   cfl_factor_.assign(static_cast<std::size_t>(mesh.num_cells()), 1.0);
 }
@@ -57,8 +65,38 @@ StateField Solver::primitive() const {
   return w;
 }
 
+int Solver::first_order_cells() const {
+  if (coupling_ == nullptr) return spatial_.first_order_cells();
+  double n = spatial_.first_order_cells(owned_);
+  coupling_->sum(std::span<double>(&n, 1));
+  return static_cast<int>(n);
+}
+
+void Solver::check_update(const std::vector<int>& bad, const Vec5& rms, int iteration) {
+  const int first = *std::min_element(bad.begin(), bad.end());
+  std::string message;
+  int cell = 0;
+  if (first != std::numeric_limits<int>::max() || !rms.allFinite()) {
+    cell = first != std::numeric_limits<int>::max() ? first : 0;
+    const Vec5 w = gas_.to_primitive(u_[cell] + du_[cell]);
+    std::ostringstream msg;
+    msg << "non-physical state at iteration " << iteration << " in cell " << cell
+        << " (gmsh element " << mesh_.element_tag[cell] << ", centroid "
+        << mesh_.centroid[cell].transpose() << "): density " << w[0] << ", pressure " << w[4];
+    message = msg.str();
+  }
+  if (coupling_ != nullptr) {  // every partition stops, with the first partition's message
+    const bool here = !message.empty();
+    message = coupling_->first_message(message);
+    if (!here) cell = -1;  // the cell is another partition's
+  }
+  if (!message.empty())
+    throw NonPhysicalStateError(message, cell, cell >= 0 ? mesh_.element_tag[cell] : -1,
+                                iteration);
+}
+
 Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration) {
-  const int nc = mesh_.num_cells();
+  const int nc = owned_;  // a partition updates its own cells only
   spatial_.evaluate(u_, r_);
   if (physical_dt > 0.0) physical_source(physical_dt, bdf_a);
   const auto& lsum = spatial_.cell_spectral_radius();
@@ -76,13 +114,14 @@ Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration
     partial[static_cast<std::size_t>(chunk)] = s;
   });
   for (const Vec5& s : partial) sum += s;
-  const Vec5 rms = (sum / nc).cwiseSqrt();
+  if (coupling_ != nullptr) coupling_->sum(std::span<double>(sum.data(), 5));
+  const Vec5 rms = (sum / total_cells_).cwiseSqrt();
   lusgs_.solve(u_, r_, diag_, spatial_.face_spectral_radius(), spatial_.face_grid_speed(), du_,
                pool_);
   // Check every updated state before committing any of them.
   std::vector<int> bad(static_cast<std::size_t>(ThreadPool::chunks(nc)),
                        std::numeric_limits<int>::max());
-  scale_.resize(static_cast<std::size_t>(nc));
+  scale_.resize(static_cast<std::size_t>(mesh_.num_cells()));  // with a partition's halo
   const double keep = 1.0 - options_.update_limit;
   pool_.parallel_for(nc, [&](int b, int e, int chunk) {
     for (int c = b; c < e; ++c) {
@@ -104,16 +143,7 @@ Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration
       }
     }
   });
-  const int first = *std::min_element(bad.begin(), bad.end());
-  if (first != std::numeric_limits<int>::max() || !rms.allFinite()) {
-    const int cell = first != std::numeric_limits<int>::max() ? first : 0;
-    const Vec5 w = gas_.to_primitive(u_[cell] + du_[cell]);
-    std::ostringstream msg;
-    msg << "non-physical state at iteration " << iteration << " in cell " << cell
-        << " (gmsh element " << mesh_.element_tag[cell] << ", centroid "
-        << mesh_.centroid[cell].transpose() << "): density " << w[0] << ", pressure " << w[4];
-    throw NonPhysicalStateError(msg.str(), cell, mesh_.element_tag[cell], iteration);
-  }
+  check_update(bad, rms, iteration);
   pool_.parallel_for(nc, [&](int b, int e, int) {
     for (int c = b; c < e; ++c) u_[c] += scale_[c] * du_[c];
   });
@@ -124,12 +154,19 @@ Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration
       cfl_factor_[c] = scale_[c] < 1.0 ? std::max(kMinCflFactor, scale_[c] * cfl_factor_[c])
                                        : std::min(1.0, 1.2 * cfl_factor_[c]);
   });
+  // A partition's halo cells take their owners' new states and update scales (the scales give
+  // them their owners' first-order holds below).
+  if (coupling_ != nullptr) {
+    const HaloField fields[] = {halo_field(u_), halo_field(scale_)};
+    coupling_->exchange(fields);
+  }
   if (options_.local_first_order_hold > 0 && spatial_.second_order() &&
       !spatial_.limiter_frozen()) {
     const bool permanent = options_.steady_hold_permanent && physical_dt <= 0.0;
     const int until = permanent ? std::numeric_limits<int>::max()
                                 : spatial_.evaluations() + options_.local_first_order_hold;
-    for (int c = 0; c < nc; ++c)
+    const int held = coupling_ != nullptr ? mesh_.num_cells() : nc;  // with the halo
+    for (int c = 0; c < held; ++c)
       if (scale_[c] < 1.0) spatial_.hold_first_order(c, until);
   }
   return rms;
@@ -153,7 +190,7 @@ SteadyResult Solver::run_steady(const Monitor& monitor) {
     const Vec5 rms = iterate(cfl, 0.0, 0.0, iteration_);
     if (it == 1) first = rms.cwiseMax(tiny);
     const double relative = relative_residual(rms, first);
-    IterationRecord rec{iteration_, 0, rms, relative, cfl, spatial_.first_order_cells()};
+    IterationRecord rec{iteration_, 0, rms, relative, cfl, first_order_cells()};
     if (monitor) monitor(rec);
     result.iterations = it;
     result.orders_dropped = -std::log10(std::max(relative, tiny));
@@ -227,7 +264,7 @@ int Solver::advance(double dt, const Monitor& monitor) {
     if (k == 1) first = rms.cwiseMax(1e-300);
     const double relative = relative_residual(rms, first);
     if (monitor)
-      monitor({iteration_, step_, rms, relative, options_.cfl, spatial_.first_order_cells()});
+      monitor({iteration_, step_, rms, relative, options_.cfl, first_order_cells()});
     used = k;
     if (relative <= std::pow(10.0, -options_.inner_drop)) break;
   }

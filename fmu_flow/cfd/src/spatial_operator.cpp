@@ -67,9 +67,12 @@ void SpatialOperator::freeze_limiter(bool freeze) {
       if (h >= evaluations_) h = std::numeric_limits<int>::max();
 }
 
-int SpatialOperator::first_order_cells() const {
-  if (!second_order()) return mesh_.num_cells();
-  return static_cast<int>(std::count_if(hold_until_.begin(), hold_until_.end(),
+int SpatialOperator::first_order_cells() const { return first_order_cells(mesh_.num_cells()); }
+
+int SpatialOperator::first_order_cells(int cells) const {
+  if (!second_order()) return cells;
+  if (hold_until_.empty()) return 0;
+  return static_cast<int>(std::count_if(hold_until_.begin(), hold_until_.begin() + cells,
                                         [&](int h) { return h >= evaluations_; }));
 }
 
@@ -159,6 +162,20 @@ void SpatialOperator::evaluate(const StateField& u, StateField& residual) {
       const bool nodes = options_.limiter_node_bounds;
       limiter_->compute(w_, wb_, grad_, nodes ? gradient_->node_values() : nullptr,
                         nodes ? gradient_->bounded_nodes() : nullptr, phi_, pool_);
+    }
+    // A partition: the faces of its own cells reconstruct the halo cells on their other side
+    // with the owners' gradients and limiter values (the halo's own, computed here, lack the
+    // cells beyond the halo). They also serve, lagged, next evaluation's wall-face states of the
+    // halo cells, which enter the node values of the own cells' nodes.
+    // A frozen limiter's values were exchanged when they were last computed.
+    if (coupling_ != nullptr) {
+      if (!limiter_ || frozen_) {
+        const HaloField fields[] = {halo_field(grad_)};
+        coupling_->exchange(fields);
+      } else {
+        const HaloField fields[] = {halo_field(grad_), halo_field(phi_)};
+        coupling_->exchange(fields);
+      }
     }
   }
   std::visit([&](const auto& flux) { face_fluxes(flux, second); }, flux_);

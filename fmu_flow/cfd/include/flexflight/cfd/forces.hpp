@@ -1,6 +1,7 @@
 #pragma once
 // Pressure force and moment on the wall patches, and their coefficients.
 #include <flexflight/cfd/mesh.hpp>
+#include <flexflight/cfd/partition_coupling.hpp>
 
 namespace ff::cfd {
 
@@ -24,5 +25,12 @@ struct ForceCoefficients {
                                                  const std::vector<double>& boundary_pressure,
                                                  double p_inf, double q_inf, double alpha,
                                                  double beta, const ReferenceValues& ref);
+/// The same on a partition of a distributed mesh: its own cells' wall faces, summed over all
+/// partitions (collective).
+[[nodiscard]] ForceCoefficients integrate_forces(const Mesh& mesh,
+                                                 const std::vector<double>& boundary_pressure,
+                                                 double p_inf, double q_inf, double alpha,
+                                                 double beta, const ReferenceValues& ref,
+                                                 PartitionCoupling& coupling);
 
 }  // namespace ff::cfd

@@ -14,7 +14,9 @@ namespace ff::cfd {
 
 class LuSgs {
  public:
-  LuSgs(const Mesh& mesh, const Gas& gas, int blocks, double omega = 1.0);
+  /// cells: the cells [0, cells) to solve for (a partition's own; -1: all). Couplings to the
+  /// cells beyond them are dropped, as between blocks.
+  LuSgs(const Mesh& mesh, const Gas& gas, int blocks, double omega = 1.0, int cells = -1);
 
   /// diagonal: V/dtau (+ the physical-time term) per cell; the 0.5 omega sum(lambda S) part is
   /// added here (omega lambda S on far-field and outflow faces). face_lambda: spectral radius

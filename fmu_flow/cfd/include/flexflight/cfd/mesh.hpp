@@ -61,6 +61,9 @@ class Mesh {
   std::vector<double> volume;
   std::vector<Vec3> centroid;
   std::vector<std::int64_t> element_tag;  ///< gmsh element number of each cell
+  /// A partition of a distributed mesh (subdomain.hpp): each cell's index in the whole mesh;
+  /// empty for a whole mesh.
+  std::vector<int> global_cell;
   // Faces: [0, num_interior) interior, then boundary faces grouped by patch
   int num_interior = 0;
   std::vector<int> face_owner;      ///< normal points out of the owner

@@ -97,8 +97,14 @@ class Solver {
  public:
   using Monitor = std::function<void(const IterationRecord&)>;
 
+  /// With a coupling, the mesh is one partition of a distributed mesh (partition_coupling.hpp):
+  /// the solver updates its own cells (LU-SGS within them: block Jacobi across partitions, the
+  /// halo's increments taken as zero), copies the halo's new states from their owners after each
+  /// update, and sums residual norms and first-order counts over all partitions. Every partition
+  /// then takes the same decisions (CFL, limiter freeze, stop) at the same iteration.
   Solver(const Mesh& mesh, const Gas& gas, const BoundaryConditions& bc,
-         const SpatialOptions& spatial, const SolverOptions& options, ThreadPool& pool);
+         const SpatialOptions& spatial, const SolverOptions& options, ThreadPool& pool,
+         PartitionCoupling* coupling = nullptr);
   /// A solver whose mesh may move (set_node_positions); the same as the fixed-mesh solver until
   /// node positions are given.
   Solver(Mesh& mesh, const Gas& gas, const BoundaryConditions& bc, const SpatialOptions& spatial,
@@ -141,6 +147,10 @@ class Solver {
  private:
   /// One pseudo-time iteration: residual (+ source), LU-SGS, checked update; returns RMS residual.
   Vec5 iterate(double cfl, double physical_dt, double bdf_a, int iteration);
+  /// Throws NonPhysicalStateError when a cell's update is not physical (on any partition).
+  void check_update(const std::vector<int>& bad, const Vec5& rms, int iteration);
+  /// Cells held at first order (all partitions).
+  [[nodiscard]] int first_order_cells() const;
   void physical_source(double dt, double a);
 
   const Mesh& mesh_;
@@ -149,6 +159,9 @@ class Solver {
   Gas gas_;
   SolverOptions options_;
   ThreadPool& pool_;
+  PartitionCoupling* coupling_ = nullptr;
+  int owned_ = 0;            ///< cells this solver updates: [0, owned_), all on a whole mesh
+  double total_cells_ = 0;   ///< cells of all partitions
   SpatialOperator spatial_;
   LuSgs lusgs_;
   StateField u_, r_, du_, un_, unm1_;

@@ -11,6 +11,7 @@
 #include <flexflight/cfd/flux_ausm_plus_up.hpp>
 #include <flexflight/cfd/gradient.hpp>
 #include <flexflight/cfd/limiter.hpp>
+#include <flexflight/cfd/partition_coupling.hpp>
 
 namespace ff::cfd {
 
@@ -57,6 +58,12 @@ class SpatialOperator {
   void hold_first_order(int cell, int until);
   /// Cells held at first order in the last evaluation.
   [[nodiscard]] int first_order_cells() const;
+  /// The same among cells [0, cells) (a partition's own cells).
+  [[nodiscard]] int first_order_cells(int cells) const;
+  /// On a partition of a distributed mesh: after the gradients and limiter values of the own
+  /// cells are computed, evaluate() copies those of the halo cells from their owners, before the
+  /// face fluxes reconstruct with them (nullptr: a whole mesh, no exchange).
+  void set_coupling(PartitionCoupling* coupling) { coupling_ = coupling; }
   /// Number of evaluate() calls so far.
   [[nodiscard]] int evaluations() const { return evaluations_; }
 
@@ -96,6 +103,7 @@ class SpatialOperator {
   const BoundaryConditions& bc_;
   SpatialOptions options_;
   ThreadPool& pool_;
+  PartitionCoupling* coupling_ = nullptr;
   std::variant<AusmPlusFlux, AusmPlusUpFlux> flux_;
   std::unique_ptr<Gradient> gradient_;
   std::unique_ptr<VenkatakrishnanLimiter> limiter_;
