@@ -49,3 +49,5 @@ ff_add_gtest(cfd_cone_incidence_study SOURCES test_cone_incidence_study.cpp LIBR
 # exchange and the distributed residual under mpirun (ranks given; mpirun --oversubscribe).
 ff_add_gtest(cfd_cell_partition SOURCES test_cell_partition.cpp LIBRARIES ff_cfd_mpi LABELS unit
   TIMEOUT 60)
+ff_add_mpi_gtest(cfd_halo_exchange RANKS 2 3 4 SOURCES test_halo_exchange.cpp mpi_test_main.cpp
+  LIBRARIES ff_cfd_mpi LABELS unit TIMEOUT 60)
