@@ -51,3 +51,6 @@ ff_add_gtest(cfd_cell_partition SOURCES test_cell_partition.cpp LIBRARIES ff_cfd
   TIMEOUT 60)
 ff_add_mpi_gtest(cfd_halo_exchange RANKS 2 3 4 SOURCES test_halo_exchange.cpp mpi_test_main.cpp
   LIBRARIES ff_cfd_mpi LABELS unit TIMEOUT 60)
+ff_add_mpi_gtest(cfd_distributed_residual RANKS 1 2 3
+  SOURCES test_distributed_residual.cpp mpi_test_main.cpp LIBRARIES ff_cfd_mpi LABELS unit
+  TIMEOUT 120)
