@@ -48,9 +48,8 @@ TEST_P(CfdPartition, SubdomainsCoverTheMeshWithNodeHalosAndMatchingTraffic) {
   int cut = 0;
   for (int f = 0; f < whole.num_interior_faces(); ++f)
     if (part[whole.face_owner[f]] != part[whole.face_neighbour[f]]) ++cut;
-  std::cout << parts << " parts of " << whole.num_cells() << " cells: largest / mean "
-            << imbalance << ", " << cut << " of " << whole.num_interior_faces()
-            << " interior faces cut\n";
+  std::cout << parts << " parts of " << whole.num_cells() << " cells: largest / mean " << imbalance
+            << ", " << cut << " of " << whole.num_interior_faces() << " interior faces cut\n";
   EXPECT_LE(imbalance, 1.05);  // METIS k-way's default tolerance is 3 %
 
   std::vector<Subdomain> subs;
@@ -107,8 +106,7 @@ TEST_P(CfdPartition, SubdomainsCoverTheMeshWithNodeHalosAndMatchingTraffic) {
   }
   for (int n : owner_count) EXPECT_EQ(n, 1);
   std::cout << "halo cells " << halo_total << " ("
-            << 100.0 * static_cast<double>(halo_total) / whole.num_cells()
-            << " % of the cells)\n";
+            << 100.0 * static_cast<double>(halo_total) / whole.num_cells() << " % of the cells)\n";
   if (parts > 1) {
     EXPECT_GT(halo_total, 0);
   }

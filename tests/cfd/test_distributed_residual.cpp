@@ -57,8 +57,8 @@ std::vector<Variant> variants() {
 // A smooth, non-uniform state with a jump across an oblique plane (so that the limiter acts).
 Vec5 state_at(const Vec3& x, const Vec5& inf) {
   Vec5 w = inf;
-  const double s = std::sin(7.0 * x.x() + 0.3) * std::cos(5.0 * x.y() - 0.2) +
-                   0.5 * std::sin(3.0 * x.z() + 1.1);
+  const double s =
+      std::sin(7.0 * x.x() + 0.3) * std::cos(5.0 * x.y() - 0.2) + 0.5 * std::sin(3.0 * x.z() + 1.1);
   w[0] *= 1.0 + 0.2 * s;
   w[1] *= 1.0 + 0.1 * std::cos(4.0 * x.y());
   w[2] += 0.1 * inf[1] * std::sin(6.0 * x.x() + 2.0 * x.z());
@@ -100,8 +100,8 @@ Difference compare(const StateField& part, const Subdomain& sub, const StateFiel
 void check_mesh(const char* geo, const std::map<std::string, double>& numbers, double mach,
                 double alpha) {
   const int rank = test::mpi_rank(), size = test::mpi_size();
-  const Mesh whole = test::read_whole_mesh(
-      geo, numbers, std::string("residual_np") + std::to_string(size));
+  const Mesh whole =
+      test::read_whole_mesh(geo, numbers, std::string("residual_np") + std::to_string(size));
   const Subdomain sub = test::my_partition(whole);
   MpiCoupling coupling(MPI_COMM_WORLD, sub);
   const Gas gas;
@@ -109,7 +109,8 @@ void check_mesh(const char* geo, const std::map<std::string, double>& numbers, d
   const double q_inf = 0.5 * inf[0] * inf.segment<3>(1).squaredNorm();
   auto initial = [&](const Mesh& m) {
     StateField u(static_cast<std::size_t>(m.num_cells()));
-    for (int c = 0; c < m.num_cells(); ++c) u[c] = gas.to_conservative(state_at(m.centroid[c], inf));
+    for (int c = 0; c < m.num_cells(); ++c)
+      u[c] = gas.to_conservative(state_at(m.centroid[c], inf));
     return u;
   };
   const StateField u_whole = initial(whole);
@@ -138,24 +139,23 @@ void check_mesh(const char* geo, const std::map<std::string, double>& numbers, d
       std::vector<double> lw(serial.cell_spectral_radius()), lp(parted.cell_spectral_radius());
       double lambda_diff = 0.0;
       for (int c = 0; c < sub.owned; ++c)
-        lambda_diff = std::max(lambda_diff,
-                               std::abs(lp[c] - lw[static_cast<std::size_t>(sub.mesh.global_cell[c])]) /
-                                   lw[static_cast<std::size_t>(sub.mesh.global_cell[c])]);
+        lambda_diff = std::max(
+            lambda_diff, std::abs(lp[c] - lw[static_cast<std::size_t>(sub.mesh.global_cell[c])]) /
+                             lw[static_cast<std::size_t>(sub.mesh.global_cell[c])]);
       const ReferenceValues ref;
       const ForceCoefficients fw =
           integrate_forces(whole, serial.boundary_pressure(), inf[4], q_inf, alpha, 0.0, ref);
       const ForceCoefficients fp = integrate_forces(sub.mesh, parted.boundary_pressure(), inf[4],
                                                     q_inf, alpha, 0.0, ref, coupling);
-      const double force_diff =
-          (fp.force - fw.force).norm() / std::max(fw.force.norm(), 1e-300);
+      const double force_diff = (fp.force - fw.force).norm() / std::max(fw.force.norm(), 1e-300);
       double counts[4] = {d.cells, d.identical, d.outside, 0.0};
       coupling.sum(std::span<double>(counts, 3));
       double worst[2] = {d.largest, lambda_diff};
       MPI_Allreduce(MPI_IN_PLACE, worst, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
       if (rank == 0)
-        std::cout << geo << " (" << whole.num_cells() << " cells), " << size << " ranks, "
-                  << v.name << ", evaluation " << evaluation << ": largest relative difference "
-                  << worst[0] << ", " << counts[1] << " of " << counts[0]
+        std::cout << geo << " (" << whole.num_cells() << " cells), " << size << " ranks, " << v.name
+                  << ", evaluation " << evaluation << ": largest relative difference " << worst[0]
+                  << ", " << counts[1] << " of " << counts[0]
                   << " cells bit-identical; spectral radius " << worst[1] << ", wall force "
                   << force_diff << '\n';
       EXPECT_EQ(counts[0], whole.num_cells());

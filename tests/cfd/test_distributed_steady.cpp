@@ -114,14 +114,13 @@ long long cells_in_log(const std::string& log) {
 
 struct Case {
   std::string name;
-  std::string cfg;   ///< case file without output
-  bool asserted;     ///< forces compared with the tolerance (else printed)
+  std::string cfg;  ///< case file without output
+  bool asserted;    ///< forces compared with the tolerance (else printed)
 };
 
 void compare_ranks(const Case& c) {
   std::ofstream(c.name + ".cfg") << c.cfg;
-  ASSERT_EQ(run(0, c.name + ".cfg --threads 1 --set output=" + c.name + "_1", c.name + "_1.log"),
-            0)
+  ASSERT_EQ(run(0, c.name + ".cfg --threads 1 --set output=" + c.name + "_1", c.name + "_1.log"), 0)
       << read_file(c.name + "_1.log");
   const History one = read_history(c.name + "_1_history.csv");
   ASSERT_FALSE(one.rows.empty());
@@ -133,8 +132,8 @@ void compare_ranks(const Case& c) {
     const History h = read_history(out + "_history.csv");
     ASSERT_FALSE(h.rows.empty());
     const double d = force_difference(h, one);
-    std::cout << ", " << ranks << " ranks " << h.rows.size() << " iterations (forces "
-              << d << " off)";
+    std::cout << ", " << ranks << " ranks " << h.rows.size() << " iterations (forces " << d
+              << " off)";
     if (c.asserted) {
       EXPECT_LE(d, kForceTolerance) << c.name << " on " << ranks << " ranks";
     }
@@ -153,7 +152,8 @@ TEST(CfdDistributedSteady, ForcesOnTwoAndThreeRanksEqualOneProcess) {
   const std::string wedge = test::mesh_from_geo("wedge", {{"h", 0.04}}, "dsteady");
   const std::string body = test::mesh_from_geo("closed_body", {{"s", 1.5}}, "dsteady");
   const std::string common = "mach = 3\ncfl = 20\ncfl_start = 2\nmax_iterations = 1000\n";
-  compare_ranks({"dsteady_wedge", "mesh = " + wedge + "\n" + common + "limiter_freeze = 0\n", true});
+  compare_ranks(
+      {"dsteady_wedge", "mesh = " + wedge + "\n" + common + "limiter_freeze = 0\n", true});
   compare_ranks({"dsteady_body",
                  "mesh = " + body + "\n" + common +
                      "alpha = 2\nref_length = 0.1\nref_area = 0.00785398\nlimiter_freeze = 0\n",

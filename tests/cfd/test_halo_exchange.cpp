@@ -22,8 +22,7 @@ double value(int global_cell, int field, int component) {
 
 TEST(CfdHaloExchange, EveryHaloCellGetsItsOwnersValues) {
   const int rank = test::mpi_rank(), size = test::mpi_size();
-  const Mesh whole =
-      test::read_whole_mesh("hybrid", {}, "halo_exchange_np" + std::to_string(size));
+  const Mesh whole = test::read_whole_mesh("hybrid", {}, "halo_exchange_np" + std::to_string(size));
   const Subdomain sub = test::my_partition(whole);
   const Mesh& m = sub.mesh;
   MpiCoupling coupling(MPI_COMM_WORLD, sub);
@@ -85,7 +84,8 @@ TEST(CfdHaloExchange, EveryHaloCellGetsItsOwnersValues) {
   // The message of the lowest rank that has one reaches every rank.
   const std::string none = coupling.first_message("");
   EXPECT_TRUE(none.empty());
-  const std::string mine = rank == size - 1 || rank == size / 2 ? "rank " + std::to_string(rank) : "";
+  const std::string mine =
+      rank == size - 1 || rank == size / 2 ? "rank " + std::to_string(rank) : "";
   EXPECT_EQ(coupling.first_message(mine), "rank " + std::to_string(size / 2));
 }
 

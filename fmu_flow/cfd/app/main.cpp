@@ -41,8 +41,8 @@ int run_distributed(int& argc, char**& argv, const std::string& config_path,
     if (mpi.rank() == 0) std::cerr << "flexflight-cfd: " << e.what() << '\n';
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "flexflight-cfd (rank " << mpi.rank() << " of " << mpi.size()
-              << "): " << e.what() << std::endl;
+    std::cerr << "flexflight-cfd (rank " << mpi.rank() << " of " << mpi.size() << "): " << e.what()
+              << std::endl;
     mpi.abort(1);
   }
   return 0;
@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("-s,--set", overrides, "override a key: key=value (repeatable)");
-  app.add_option("-t,--threads", threads, "threads (overrides the case file; per rank under mpirun)");
+  app.add_option("-t,--threads", threads,
+                 "threads (overrides the case file; per rank under mpirun)");
   CLI11_PARSE(app, argc, argv);
   // One process (no launcher, or mpirun -np 1): the serial solver, no MPI call at all.
   if (ff::cfd::launcher_ranks() > 1)

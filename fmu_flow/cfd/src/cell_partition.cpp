@@ -48,8 +48,8 @@ std::vector<int> partition_cells(const Mesh& mesh, int parts) {
   const auto empty = std::find(size.begin(), size.end(), 0);
   if (empty != size.end())
     throw std::runtime_error("partition_cells: METIS left partition " +
-                             std::to_string(empty - size.begin()) + " of " +
-                             std::to_string(parts) + " empty (" + std::to_string(nc) + " cells)");
+                             std::to_string(empty - size.begin()) + " of " + std::to_string(parts) +
+                             " empty (" + std::to_string(nc) + " cells)");
   return part;
 }
 

@@ -72,8 +72,8 @@ void write_volume(const std::string& prefix, const Subdomain& sub, const Gas& ga
   write_volume_pvtu(prefix + ".pvtu", pieces);
 }
 
-void write_surface(const std::string& prefix, const Subdomain& sub,
-                   const std::vector<double>& pb, double p_inf, double q_inf, int rank, int size) {
+void write_surface(const std::string& prefix, const Subdomain& sub, const std::vector<double>& pb,
+                   double p_inf, double q_inf, int rank, int size) {
   auto piece = [&](int r) { return prefix + "_surface_" + std::to_string(r) + ".vtp"; };
   write_surface_vtp(piece(rank), sub.mesh, pb, p_inf, q_inf, sub.owned);
   if (rank != 0) return;
@@ -116,8 +116,8 @@ CaseResult run_distributed_case(const CaseSetup& s, MPI_Comm comm, std::ostream&
   CaseResult result;
   result.cells = static_cast<int>(sub.total_cells);
   auto forces = [&] {
-    return integrate_forces(mesh, solver.spatial().boundary_pressure(), inf[4], q_inf, alpha,
-                            beta, s.reference, coupling);
+    return integrate_forces(mesh, solver.spatial().boundary_pressure(), inf[4], q_inf, alpha, beta,
+                            s.reference, coupling);
   };
   auto monitor = [&](const IterationRecord& r) {
     result.forces = forces();  // collective: every rank
@@ -141,8 +141,8 @@ CaseResult run_distributed_case(const CaseSetup& s, MPI_Comm comm, std::ostream&
   result.wall_seconds = seconds();
   const double solve_seconds = result.wall_seconds - setup_seconds;
   result.microseconds_per_cell_iteration =
-      iterations > 0 ? 1e6 * solve_seconds / (static_cast<double>(iterations) *
-                                              static_cast<double>(sub.total_cells))
+      iterations > 0 ? 1e6 * solve_seconds /
+                           (static_cast<double>(iterations) * static_cast<double>(sub.total_cells))
                      : 0.0;
   StateField r;  // forces of the final state
   solver.spatial().evaluate(solver.state(), r);
@@ -154,8 +154,8 @@ CaseResult run_distributed_case(const CaseSetup& s, MPI_Comm comm, std::ostream&
   log << "done: " << iterations << " iterations, residual drop " << result.steady.orders_dropped
       << " orders" << (result.steady.converged ? " (converged)" : "") << ", " << result.wall_seconds
       << " s (" << setup_seconds << " s reading and partitioning), "
-      << result.microseconds_per_cell_iteration << " us/cell/iteration on " << size
-      << " ranks, CD " << result.forces.cd << ", CL " << result.forces.cl << '\n';
+      << result.microseconds_per_cell_iteration << " us/cell/iteration on " << size << " ranks, CD "
+      << result.forces.cd << ", CL " << result.forces.cl << '\n';
   return result;
 }
 

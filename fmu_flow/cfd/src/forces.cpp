@@ -46,8 +46,7 @@ ForceCoefficients integrate_forces(const Mesh& mesh, const std::vector<double>& 
 ForceCoefficients integrate_forces(const Mesh& mesh, const std::vector<double>& boundary_pressure,
                                    double p_inf, double q_inf, double alpha, double beta,
                                    const ReferenceValues& ref, PartitionCoupling& coupling) {
-  ForceCoefficients out =
-      wall_loads(mesh, boundary_pressure, p_inf, ref, coupling.owned_cells());
+  ForceCoefficients out = wall_loads(mesh, boundary_pressure, p_inf, ref, coupling.owned_cells());
   double loads[6] = {out.force[0],  out.force[1],  out.force[2],
                      out.moment[0], out.moment[1], out.moment[2]};
   coupling.sum(loads);

@@ -52,8 +52,8 @@ void HaloExchange::begin(std::span<const HaloField> fields) {
         const double* in = f.data + static_cast<std::ptrdiff_t>(c) * f.components;
         for (int k = 0; k < f.components; ++k) *out++ = in[k];
       }
-    check(MPI_Isend(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, h.rank, kHaloTag,
-                    comm_, &requests_[n + i]),
+    check(MPI_Isend(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, h.rank, kHaloTag, comm_,
+                    &requests_[n + i]),
           "MPI_Isend");
   }
 }

@@ -91,8 +91,7 @@ void Solver::check_update(const std::vector<int>& bad, const Vec5& rms, int iter
     if (!here) cell = -1;  // the cell is another partition's
   }
   if (!message.empty())
-    throw NonPhysicalStateError(message, cell, cell >= 0 ? mesh_.element_tag[cell] : -1,
-                                iteration);
+    throw NonPhysicalStateError(message, cell, cell >= 0 ? mesh_.element_tag[cell] : -1, iteration);
 }
 
 Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration) {
@@ -263,8 +262,7 @@ int Solver::advance(double dt, const Monitor& monitor) {
     const Vec5 rms = iterate(options_.cfl, dt, a, iteration_);
     if (k == 1) first = rms.cwiseMax(1e-300);
     const double relative = relative_residual(rms, first);
-    if (monitor)
-      monitor({iteration_, step_, rms, relative, options_.cfl, first_order_cells()});
+    if (monitor) monitor({iteration_, step_, rms, relative, options_.cfl, first_order_cells()});
     used = k;
     if (relative <= std::pow(10.0, -options_.inner_drop)) break;
   }

@@ -65,7 +65,8 @@ Layout layout(const Mesh& whole, const std::vector<int>& part, int rank) {
     if (halo[c] != 0) h.push_back(c);
   std::stable_sort(h.begin(), h.end(), [&](int a, int b) { return part[a] < part[b]; });
   for (int c : h) {
-    auto [it, added] = l.recv.emplace(part[c], std::pair<int, int>(static_cast<int>(l.cells.size()), 0));
+    auto [it, added] =
+        l.recv.emplace(part[c], std::pair<int, int>(static_cast<int>(l.cells.size()), 0));
     ++it->second.second;
     l.cells.push_back(c);
   }

@@ -96,7 +96,8 @@ void write_volume_vtu(const std::string& path, const Mesh& mesh, const Gas& gas,
       o << n[0] << ' ' << n[2] << ' ' << n[1] << ' ' << n[3] << ' ' << n[5] << ' ' << n[4];
       return;
     }
-    for (int k = 0; k < count; ++k) o << n[static_cast<std::size_t>(k)] << (k + 1 < count ? " " : "");
+    for (int k = 0; k < count; ++k)
+      o << n[static_cast<std::size_t>(k)] << (k + 1 < count ? " " : "");
   });
   data_array(out, "Int64", "offsets", 1, nc,
              [&](std::ofstream& o, int c) { o << mesh.cell_node_start[c + 1]; });

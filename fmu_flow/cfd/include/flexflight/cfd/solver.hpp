@@ -160,8 +160,8 @@ class Solver {
   SolverOptions options_;
   ThreadPool& pool_;
   PartitionCoupling* coupling_ = nullptr;
-  int owned_ = 0;            ///< cells this solver updates: [0, owned_), all on a whole mesh
-  double total_cells_ = 0;   ///< cells of all partitions
+  int owned_ = 0;           ///< cells this solver updates: [0, owned_), all on a whole mesh
+  double total_cells_ = 0;  ///< cells of all partitions
   SpatialOperator spatial_;
   LuSgs lusgs_;
   StateField u_, r_, du_, un_, unm1_;
