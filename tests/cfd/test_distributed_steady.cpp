@@ -1,5 +1,6 @@
 // flexflight-cfd on several MPI ranks (mpirun -np 2 and 3, started here) against the one-process
-// run of the same case: converged steady forces within 1e-8 (relative to each coefficient, with
+// run of the same case (the wedge; the cone-cylinder body at Mach 3, alpha = 2 deg, tetrahedra):
+// converged steady forces within 1e-8 (relative to each coefficient, with
 // a floor of 1e-3 of the largest force or moment coefficient for those that vanish), iteration
 // counts printed; the .pvtu/.pvtp index and its pieces; the same history on 1 and 2 threads per
 // rank; the stop on a non-physical state on every rank (exit code 2); unsteady cases refused.
@@ -116,6 +117,7 @@ struct Case {
   std::string name;
   std::string cfg;  ///< case file without output
   bool asserted;    ///< forces compared with the tolerance (else printed)
+  double orders;    ///< its residual_drop: every run must get there
 };
 
 void compare_ranks(const Case& c) {
@@ -124,6 +126,7 @@ void compare_ranks(const Case& c) {
       << read_file(c.name + "_1.log");
   const History one = read_history(c.name + "_1_history.csv");
   ASSERT_FALSE(one.rows.empty());
+  EXPECT_LE(one.last("relative"), std::pow(10.0, -c.orders));
   std::cout << c.name << ": 1 process " << one.rows.size() << " iterations";
   for (int ranks : {2, 3}) {
     const std::string out = c.name + "_" + std::to_string(ranks);
@@ -137,7 +140,7 @@ void compare_ranks(const Case& c) {
     if (c.asserted) {
       EXPECT_LE(d, kForceTolerance) << c.name << " on " << ranks << " ranks";
     }
-    EXPECT_LE(h.last("relative"), 1e-8);
+    EXPECT_LE(h.last("relative"), std::pow(10.0, -c.orders));
     int pieces = 0;
     EXPECT_EQ(cells_in_pieces(out + ".pvtu", pieces), cells_in_log(c.name + "_1.log"));
     EXPECT_EQ(pieces, ranks);
@@ -149,16 +152,18 @@ void compare_ranks(const Case& c) {
 }
 
 TEST(CfdDistributedSteady, ForcesOnTwoAndThreeRanksEqualOneProcess) {
+  // The wedge (1309 prisms) and the cone-cylinder body at alpha = 2 deg (3430 tetrahedra; gmsh's
+  // Delaunay mesher makes the same mesh on every run), 8 orders each.
   const std::string wedge = test::mesh_from_geo("wedge", {{"h", 0.04}}, "dsteady");
   const std::string body = test::mesh_from_geo("closed_body", {{"s", 1.5}}, "dsteady");
   const std::string common = "mach = 3\ncfl = 20\ncfl_start = 2\nmax_iterations = 1000\n";
   compare_ranks(
-      {"dsteady_wedge", "mesh = " + wedge + "\n" + common + "limiter_freeze = 0\n", true});
+      {"dsteady_wedge", "mesh = " + wedge + "\n" + common + "limiter_freeze = 0\n", true, 8});
   compare_ranks({"dsteady_body",
                  "mesh = " + body + "\n" + common +
                      "alpha = 2\nref_length = 0.1\nref_area = 0.00785398\nlimiter_freeze = 0\n",
-                 true});
-  compare_ranks({"dsteady_wedge_frozen", "mesh = " + wedge + "\n" + common, false});
+                 true, 8});
+  compare_ranks({"dsteady_wedge_frozen", "mesh = " + wedge + "\n" + common, false, 8});
 }
 
 TEST(CfdDistributedSteady, ThreadsPerRankDoNotChangeTheHistory) {
