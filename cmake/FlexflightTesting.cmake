@@ -56,6 +56,13 @@ endfunction()
 # tests/cfd/mpi_test_main.cpp), run by mpirun as one CTest test per rank count, <name>_np<n>.
 # mpirun gets --oversubscribe (ranks may exceed the cores) and --allow-run-as-root (CI runs as
 # root); each test reserves its ranks as CTest processors.
+# The sanitizer build: OpenMPI's own allocations that live until exit are no leaks of ours.
+if(FF_SANITIZE)
+  set(FF_MPI_TEST_ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan_openmpi.supp")
+else()
+  set(FF_MPI_TEST_ENVIRONMENT "")
+endif()
 function(ff_add_mpi_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "RANKS;SOURCES;LIBRARIES;LABELS;ENVIRONMENT" ${ARGN})
   if(NOT ARG_LABELS OR NOT ARG_RANKS)
@@ -68,7 +75,8 @@ function(ff_add_mpi_gtest name)
     add_test(NAME ${name}_np${n}
       COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} --oversubscribe
         --allow-run-as-root ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> --gtest_color=no)
-    ff_set_test_properties(${name}_np${n} "${ARG_TIMEOUT}" "${ARG_LABELS}" "${ARG_ENVIRONMENT}")
+    ff_set_test_properties(${name}_np${n} "${ARG_TIMEOUT}" "${ARG_LABELS}"
+      "${ARG_ENVIRONMENT};${FF_MPI_TEST_ENVIRONMENT}")
     set_tests_properties(${name}_np${n} PROPERTIES PROCESSORS ${n})
   endforeach()
 endfunction()

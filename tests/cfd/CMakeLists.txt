@@ -55,6 +55,7 @@ ff_add_mpi_gtest(cfd_distributed_residual RANKS 1 2 3
   SOURCES test_distributed_residual.cpp mpi_test_main.cpp LIBRARIES ff_cfd_mpi LABELS unit
   TIMEOUT 120)
 ff_add_gtest(cfd_distributed_steady SOURCES test_distributed_steady.cpp LABELS integration
-  TIMEOUT 300 ENVIRONMENT FF_CFD_EXE=$<TARGET_FILE:flexflight-cfd> FF_MPIEXEC=${MPIEXEC_EXECUTABLE})
+  TIMEOUT 300 ENVIRONMENT FF_CFD_EXE=$<TARGET_FILE:flexflight-cfd> FF_MPIEXEC=${MPIEXEC_EXECUTABLE}
+  ${FF_MPI_TEST_ENVIRONMENT})
 add_dependencies(cfd_distributed_steady flexflight-cfd)
 set_tests_properties(cfd_distributed_steady PROPERTIES PROCESSORS 2)
