@@ -9,10 +9,10 @@
 // the whole mesh exactly as one process does (the same RCM order, faces, orientations and
 // geometry, bit for bit) and copies its part, so the partition's residual is the whole mesh's to
 // the bit, with no mesh serialisation and no rank waiting for rank 0's sends. The price is that
-// every rank holds the whole mesh for a moment (about 0.5 kB a tetrahedron while faces are
-// matched) and repeats the face matching: right for meshes of up to a few million cells on a
-// few nodes; beyond that rank 0 reading and scattering element lists (or a parallel reader) is
-// the next step.
+// every rank repeats the face matching and holds the whole mesh while it does (a one-process run
+// peaks at about 1 kB a cell): right for meshes of a few million cells with a few ranks per
+// node; beyond that rank 0 reading and scattering element lists (or a parallel reader) is the
+// next step.
 #include <mpi.h>
 
 #include <iosfwd>
