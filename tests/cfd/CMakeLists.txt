@@ -46,3 +46,17 @@ ff_add_gtest(cfd_cone_incidence SOURCES test_cone_incidence.cpp LIBRARIES ff_cfd
   LABELS validation TIMEOUT 300)
 ff_add_gtest(cfd_cone_incidence_study SOURCES test_cone_incidence_study.cpp LIBRARIES ff_cfd
   LABELS validation long TIMEOUT 7200 ENVIRONMENT FF_GCI_PYTHON=${ff_gci_python})
+# Domain decomposition (issue 16): METIS partitions and subdomains in one process; the halo
+# exchange and the distributed residual under mpirun (ranks given; mpirun --oversubscribe).
+ff_add_gtest(cfd_cell_partition SOURCES test_cell_partition.cpp LIBRARIES ff_cfd_mpi LABELS unit
+  TIMEOUT 60)
+ff_add_mpi_gtest(cfd_halo_exchange RANKS 2 3 4 SOURCES test_halo_exchange.cpp mpi_test_main.cpp
+  LIBRARIES ff_cfd_mpi LABELS unit TIMEOUT 60)
+ff_add_mpi_gtest(cfd_distributed_residual RANKS 1 2 3
+  SOURCES test_distributed_residual.cpp mpi_test_main.cpp LIBRARIES ff_cfd_mpi LABELS unit
+  TIMEOUT 120)
+ff_add_gtest(cfd_distributed_steady SOURCES test_distributed_steady.cpp LABELS integration
+  TIMEOUT 300 ENVIRONMENT FF_CFD_EXE=$<TARGET_FILE:flexflight-cfd> FF_MPIEXEC=${MPIEXEC_EXECUTABLE}
+  ${FF_MPI_TEST_ENVIRONMENT})
+add_dependencies(cfd_distributed_steady flexflight-cfd)
+set_tests_properties(cfd_distributed_steady PROPERTIES PROCESSORS 2)
