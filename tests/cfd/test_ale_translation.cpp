@@ -1,5 +1,8 @@
 // A uniformly translating mesh: the Mach 3 wedge moving at constant velocity V_g through air at
-// V_inf + V_g (the same relative free stream) keeps the fixed-mesh steady solution.
+// V_inf + V_g (the same relative free stream) gives the fixed mesh's solution. Both start from
+// the fixed mesh's steady solution and take the same BDF2 steps; the translating one must stay
+// on the fixed one (Galilean invariance of the ALE scheme and the geometric conservation law),
+// and both near the steady solution.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -57,6 +60,10 @@ TEST(CfdAle, TranslatingMeshKeepsTheFixedMeshSteadySolution) {
     w.segment<3>(1) += vg;
     moving.state()[static_cast<std::size_t>(c)] = gas.to_conservative(w);
   }
+  // The same steps on the fixed mesh, from the same state.
+  Solver still(fixed_mesh, gas, bc_fixed, SpatialOptions{}, so, pool);
+  still.initialise([&](const Vec3&) { return Vec5::Zero().eval(); });
+  still.state() = fixed.state();
   const double dt = 2e-4;
   const int steps = 10;
   for (int n = 1; n <= steps; ++n) {
@@ -64,18 +71,26 @@ TEST(CfdAle, TranslatingMeshKeepsTheFixedMeshSteadySolution) {
     for (Vec3& p : x) p += vg * (n * dt);
     moving.set_node_positions(std::move(x));
     moving.advance(dt);
+    still.advance(dt);
   }
   moving.spatial().evaluate(moving.state(), r);
   const std::vector<double> p_moving = wall_pressure(mesh, moving.spatial());
-  double worst = 0.0;
-  for (std::size_t k = 0; k < p_fixed.size(); ++k)
-    worst = std::max(worst, std::abs(p_moving[k] / p_fixed[k] - 1.0));
+  still.spatial().evaluate(still.state(), r);
+  const std::vector<double> p_still = wall_pressure(fixed_mesh, still.spatial());
+  double worst = 0.0, drift = 0.0;
+  for (std::size_t k = 0; k < p_fixed.size(); ++k) {
+    worst = std::max(worst, std::abs(p_moving[k] / p_still[k] - 1.0));
+    drift = std::max(drift, std::abs(p_still[k] / p_fixed[k] - 1.0));
+  }
   std::cout << mesh.num_cells() << " cells, mesh moved " << (vg * steps * dt).norm() << " m in "
-            << steps << " BDF2 steps: largest relative difference of the wall "
-            << "pressure from the fixed-mesh steady solution " << worst << '\n';
-  // 2e-6 measured: the steady run froze its limiter after 4 orders, the moving solver recomputes
-  // it on the same (shifted) state, which moves the converged solution slightly.
-  EXPECT_LT(worst, 1e-5);
+            << steps << " BDF2 steps: largest relative difference of the wall pressure from "
+            << "the same steps on the fixed mesh " << worst << ", of those from the steady "
+            << "solution " << drift << '\n';
+  // Measured 4.4e-15 (round-off) and 1.2e-5. The drift from the steady solution is the
+  // limiter's: the steady run froze it after 4 orders, the time steps recompute it on the same
+  // state; it is bounded at a few times its measured size.
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(drift, 5e-5);
 }
 
 }  // namespace
