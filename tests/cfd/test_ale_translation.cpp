@@ -86,7 +86,7 @@ TEST(CfdAle, TranslatingMeshKeepsTheFixedMeshSteadySolution) {
             << steps << " BDF2 steps: largest relative difference of the wall pressure from "
             << "the same steps on the fixed mesh " << worst << ", of those from the steady "
             << "solution " << drift << '\n';
-  // Measured 4.4e-15 (round-off) and 1.2e-5. The drift from the steady solution is the
+  // Measured 4.3e-15 (round-off) and 7.8e-6. The drift from the steady solution is the
   // limiter's: the steady run froze it after 4 orders, the time steps recompute it on the same
   // state; it is bounded at a few times its measured size.
   EXPECT_LT(worst, 1e-12);

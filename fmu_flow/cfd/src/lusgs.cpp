@@ -11,20 +11,20 @@ LuSgs::LuSgs(const Mesh& mesh, const Gas& gas, int blocks, double omega, int cel
   const int nb = std::max(1, std::min(blocks, n));
   for (int b = 0; b <= nb; ++b)
     block_start_.push_back(static_cast<int>(static_cast<long long>(n) * b / nb));
-  // Far-field, outflow and wall faces: their ghost state is built from the cell's own (a
-  // characteristic state, an extrapolation, a mirror image), so the face's whole Jacobian acts
-  // on the cell and none of it on a neighbour: omega lambda, not half of it, goes into the
-  // diagonal. With the half, cells with two or three far-field faces (the corners of a box at
-  // incidence) went into a period-2 cycle (AIM-7, alpha = 2 deg: the residual stalled at 2.6
-  // orders), and so did the cells at the base's edge next to a fin's trailing edge (ARL,
-  // 227k cells, alpha = 0: 2.7 orders, loads in a period-2 cycle of 1.8e-5). Symmetry planes
-  // keep the half (no case has needed more there); inflow faces impose their ghost state.
+  // Far-field and outflow faces: their ghost state is built from the cell's own, so the face's
+  // whole Jacobian acts on the cell and none of it on a neighbour: omega lambda, not half of it,
+  // goes into the diagonal. With the half, cells with two or three far-field faces (the corners
+  // of a box at incidence) went into a period-2 cycle (AIM-7, alpha = 2 deg: the residual
+  // stalled at 2.6 orders). Walls, symmetry planes and inflow keep the half. On walls the
+  // whole would be consistent too (a mirrored ghost), and it removes the period-2 cycle at the
+  // base's edge next to a fin's trailing edge at alpha = 0 (ARL 227k cells: 3.6 orders instead
+  // of 2.7, loads steady to 7.8e-6 instead of 1.8e-5), but it makes the coarse closed body of
+  // cfd_distributed_steady (3335 tets, alpha = 2 deg, limiter never frozen) diverge.
   const int ni = mesh.num_interior_faces();
   face_weight_.assign(static_cast<std::size_t>(mesh.num_faces()), 1.0);
   for (int f = ni; f < mesh.num_faces(); ++f) {
     const BcType t = mesh.patches[static_cast<std::size_t>(mesh.face_patch[f])].type;
-    if (t == BcType::Farfield || t == BcType::SupersonicOutlet || t == BcType::SlipWall)
-      face_weight_[f] = 2.0;
+    if (t == BcType::Farfield || t == BcType::SupersonicOutlet) face_weight_[f] = 2.0;
   }
 }
 
