@@ -254,20 +254,24 @@ Mesh Mesh::build(const RawMesh& raw, const MeshOptions& options) {
     m.face_normal[f] = g.area_vector / m.face_area[f];
     m.face_centroid[f] = g.centroid;
   }
-  // Cell -> face lists.
-  m.cell_face_start.assign(static_cast<std::size_t>(nc) + 1, 0);
-  for (int f = 0; f < nf; ++f) {
-    ++m.cell_face_start[m.face_owner[f] + 1];
-    if (m.face_neighbour[f] >= 0) ++m.cell_face_start[m.face_neighbour[f] + 1];
-  }
-  for (int c = 0; c < nc; ++c) m.cell_face_start[c + 1] += m.cell_face_start[c];
-  m.cell_faces.resize(static_cast<std::size_t>(m.cell_face_start.back()));
-  std::vector<int> fill(m.cell_face_start.begin(), m.cell_face_start.end() - 1);
-  for (int f = 0; f < nf; ++f) {
-    m.cell_faces[fill[m.face_owner[f]]++] = f;
-    if (m.face_neighbour[f] >= 0) m.cell_faces[fill[m.face_neighbour[f]]++] = f;
-  }
+  m.index_cell_faces();
   return m;
+}
+
+void Mesh::index_cell_faces() {
+  const int nc = num_cells(), nf = num_faces();
+  cell_face_start.assign(static_cast<std::size_t>(nc) + 1, 0);
+  for (int f = 0; f < nf; ++f) {
+    ++cell_face_start[face_owner[f] + 1];
+    if (face_neighbour[f] >= 0) ++cell_face_start[face_neighbour[f] + 1];
+  }
+  for (int c = 0; c < nc; ++c) cell_face_start[c + 1] += cell_face_start[c];
+  cell_faces.resize(static_cast<std::size_t>(cell_face_start.back()));
+  std::vector<int> fill(cell_face_start.begin(), cell_face_start.end() - 1);
+  for (int f = 0; f < nf; ++f) {
+    cell_faces[static_cast<std::size_t>(fill[face_owner[f]]++)] = f;
+    if (face_neighbour[f] >= 0) cell_faces[static_cast<std::size_t>(fill[face_neighbour[f]]++)] = f;
+  }
 }
 
 }  // namespace ff::cfd

@@ -144,20 +144,7 @@ Subdomain extract_subdomain(const Mesh& whole, const std::vector<int>& part, int
   }
 
   // Cell -> faces, each cell's faces in increasing order (the whole mesh's order).
-  const int nf = m.num_faces();
-  m.cell_face_start.assign(static_cast<std::size_t>(nc) + 1, 0);
-  for (int f = 0; f < nf; ++f) {
-    ++m.cell_face_start[m.face_owner[f] + 1];
-    if (m.face_neighbour[f] >= 0) ++m.cell_face_start[m.face_neighbour[f] + 1];
-  }
-  for (int c = 0; c < nc; ++c) m.cell_face_start[c + 1] += m.cell_face_start[c];
-  m.cell_faces.resize(static_cast<std::size_t>(m.cell_face_start.back()));
-  std::vector<int> fill(m.cell_face_start.begin(), m.cell_face_start.end() - 1);
-  for (int f = 0; f < nf; ++f) {
-    m.cell_faces[static_cast<std::size_t>(fill[m.face_owner[f]]++)] = f;
-    if (m.face_neighbour[f] >= 0)
-      m.cell_faces[static_cast<std::size_t>(fill[m.face_neighbour[f]]++)] = f;
-  }
+  m.index_cell_faces();
 
   // Traffic: a neighbour that needs own cells also sends its cells (the node relation is
   // symmetric).

@@ -51,6 +51,9 @@ class Mesh {
   [[nodiscard]] int num_interior_faces() const { return num_interior; }
   [[nodiscard]] int num_boundary_faces() const { return num_faces() - num_interior; }
   [[nodiscard]] int patch_index(const std::string& name) const;  ///< -1 if absent
+  /// Fills cell_face_start and cell_faces from face_owner and face_neighbour: each cell's
+  /// faces in increasing face order.
+  void index_cell_faces();
 
   // Nodes
   std::vector<Vec3> nodes;
