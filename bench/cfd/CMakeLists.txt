@@ -16,3 +16,9 @@ add_custom_target(cfd_benchmark
 add_executable(cfd_flow_change flow_change.cpp)
 target_link_libraries(cfd_flow_change PRIVATE ff_cfd)
 ff_target_warnings(cfd_flow_change)
+
+# Partition statistics of a mesh for 2-256 MPI ranks (imbalance, halo, neighbours); see
+# partition_stats.cpp and fmu_flow/cfd/README.md.
+add_executable(cfd_partition_stats partition_stats.cpp)
+target_link_libraries(cfd_partition_stats PRIVATE ff_cfd_mpi)
+ff_target_warnings(cfd_partition_stats)
