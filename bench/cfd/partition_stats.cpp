@@ -95,8 +95,8 @@ int main(int argc, char** argv) {
     for (int parts : counts) {
       const Stats s = partition_stats(mesh, parts);
       std::printf("| %d | %d | %.3f | %.1f %% | %.1f %% | %.1f / %d | %lld |\n", parts,
-                  mesh.num_cells() / parts, s.imbalance, 100.0 * s.halo_total,
-                  100.0 * s.halo_worst, s.neighbours_mean, s.neighbours_max, s.cut_faces);
+                  mesh.num_cells() / parts, s.imbalance, 100.0 * s.halo_total, 100.0 * s.halo_worst,
+                  s.neighbours_mean, s.neighbours_max, s.cut_faces);
       std::fflush(stdout);
     }
   } catch (const std::exception& e) {

@@ -55,7 +55,7 @@ struct PressureFit {
 struct ConeIncidenceRun {
   int level = 0, split = 0, cells = 0, wall_faces = 0;
   bool half_mesh = false;  ///< the mesh is the half y <= 0 (a `symmetry` patch); loads doubled
-  double alpha = 0;  ///< rad
+  double alpha = 0;        ///< rad
   int iterations = 0;
   double orders = 0;
   bool converged = false;

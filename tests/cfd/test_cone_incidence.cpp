@@ -7,16 +7,17 @@
 //
 // Bounds (fractions of the reference), each wider than issue 14's 1 % goal for the finest mesh
 // of the study, from this pair's convergence. The second test does the same on levels 0 and 1
-// of the structured family cone3d_structured.geo (the study's family; bounds below it). Measured (Release, 2 threads): level 0 / level 1
-// errors Cp0 -0.29 / -0.41 %, Cp1 -0.03 / +0.17 %, CN/alpha -0.78 / +0.14 %, Cp1-based CN/alpha
-// -0.03 / +0.17 %, x_cp -0.43 / -0.16 %. With r = (162k/82k)^(1/3) = 1.255 and the formal order
-// 2, the GCI of level 1, 1.25 |f1 - f0| / (r^2 - 1), is 0.24 % (Cp0), 0.41 % (Cp1), 2.0 %
-// (CN/alpha: the whole wall holds the outlet's cell row, whose pressure is low by 2-4 %, an
-// error that shrinks with h), 0.41 % (Cp1-based) and 0.59 % (x_cp). Bounds: 1 % + that GCI,
-// rounded up to the half per cent: 1.5 % for Cp0, Cp1, the Cp1-based CN/alpha and x_cp, 3 % for
-// CN/alpha; on both levels. Conical similarity: each half of the band within 1.5 % of the
-// reference (measured within 0.53 %; the faceted wall's face-to-face scatter is 1-3 % in 0.1 bins
-// of x, cone_incidence.hpp prints them). Sin phi part below 1 % of the cos phi part (0.18 %).
+// of the structured family cone3d_structured.geo (the study's family; bounds below it). Tetrahedra,
+// measured (Release, 2 threads): level 0 / level 1 errors Cp0 -0.29 / -0.41 %, Cp1 -0.03 / +0.17 %,
+// CN/alpha -0.78 / +0.14 %, Cp1-based CN/alpha -0.03 / +0.17 %, x_cp -0.43 / -0.16 %. With r =
+// (162k/82k)^(1/3) = 1.255 and the formal order 2, the GCI of level 1, 1.25 |f1 - f0| / (r^2 - 1),
+// is 0.24 % (Cp0), 0.41 % (Cp1), 2.0 % (CN/alpha: the whole wall holds the outlet's cell row, whose
+// pressure is low by 2-4 %, an error that shrinks with h), 0.41 % (Cp1-based) and 0.59 % (x_cp).
+// Bounds: 1 % + that GCI, rounded up to the half per cent: 1.5 % for Cp0, Cp1, the Cp1-based
+// CN/alpha and x_cp, 3 % for CN/alpha; on both levels. Conical similarity: each half of the band
+// within 1.5 % of the reference (measured within 0.53 %; the faceted wall's face-to-face scatter is
+// 1-3 % in 0.1 bins of x, cone_incidence.hpp prints them). Sin phi part below 1 % of the cos phi
+// part (0.18 %).
 #include <gtest/gtest.h>
 
 #include <cmath>
