@@ -1,10 +1,10 @@
 // cfd_partition_stats: how a mesh splits for a distributed run. For each part count, METIS
 // k-way on the cell graph (partition_cells, as mpirun flexflight-cfd does) and, per part, its own
-// cells and its halo: the other parts' cells that share a node with an own cell (the node layer
-// of subdomain.hpp). Prints per part count: the own cells' largest / mean (load imbalance), the
-// halo's share of the own cells (total, and the largest of one part), the neighbours per part
-// (messages per exchange: largest and mean), and the cut faces.
-// Usage: cfd_partition_stats <mesh.msh> [parts ...]   (default 2 4 8 16 32 64 128 256)
+// cells and its halo (partition_sizes, subdomain.hpp: the node layer extract_subdomain builds).
+// Prints per part count: the own cells' largest / mean (load imbalance), the halo's share of the
+// own cells (total, and the largest of one part), the neighbours per part (messages per exchange:
+// largest and mean), and the cut faces. Usage: cfd_partition_stats <mesh.msh> [parts ...] (default
+// 2 4 8 16 32 64 128 256)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +14,7 @@
 
 #include <flexflight/cfd/cell_partition.hpp>
 #include <flexflight/cfd/mesh.hpp>
+#include <flexflight/cfd/subdomain.hpp>
 
 namespace {
 
@@ -26,47 +27,20 @@ struct Stats {
 
 Stats partition_stats(const ff::cfd::Mesh& mesh, int parts) {
   const std::vector<int> part = ff::cfd::partition_cells(mesh, parts);
-  const int nc = mesh.num_cells();
-  // Cells around each node.
-  std::vector<int> start(mesh.nodes.size() + 1, 0);
-  for (int n : mesh.cell_nodes) ++start[static_cast<std::size_t>(n) + 1];
-  for (std::size_t n = 0; n < mesh.nodes.size(); ++n) start[n + 1] += start[n];
-  std::vector<int> around(mesh.cell_nodes.size());
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int c = 0; c < nc; ++c)
-    for (int k = mesh.cell_node_start[c]; k < mesh.cell_node_start[c + 1]; ++k)
-      around[static_cast<std::size_t>(fill[mesh.cell_nodes[k]]++)] = c;
-  std::vector<long long> own(static_cast<std::size_t>(parts), 0), halo(own.size(), 0);
-  std::vector<std::vector<char>> neighbour(own.size(), std::vector<char>(own.size(), 0));
-  std::vector<int> seen(own.size(), -1);  // the last cell counted in each part's halo
-  for (int c = 0; c < nc; ++c) {
-    const int p = part[c];
-    ++own[static_cast<std::size_t>(p)];
-    // c is in the halo of every other part that owns a cell sharing a node with c.
-    for (int k = mesh.cell_node_start[c]; k < mesh.cell_node_start[c + 1]; ++k) {
-      const int n = mesh.cell_nodes[k];
-      for (int j = start[n]; j < start[n + 1]; ++j) {
-        const auto q = static_cast<std::size_t>(part[around[static_cast<std::size_t>(j)]]);
-        if (static_cast<int>(q) == p || seen[q] == c) continue;
-        seen[q] = c;
-        ++halo[q];
-        neighbour[q][static_cast<std::size_t>(p)] = 1;
-      }
-    }
-  }
+  const std::vector<ff::cfd::PartitionSize> sizes = ff::cfd::partition_sizes(mesh, part, parts);
   Stats s;
   s.parts = parts;
   long long total_halo = 0, total_neighbours = 0;
-  for (std::size_t p = 0; p < own.size(); ++p) {
-    total_halo += halo[p];
-    s.halo_worst =
-        std::max(s.halo_worst, static_cast<double>(halo[p]) / static_cast<double>(own[p]));
-    int k = 0;
-    for (const char is : neighbour[p]) k += is;
-    total_neighbours += k;
-    s.neighbours_max = std::max(s.neighbours_max, k);
+  int largest = 0;
+  for (const ff::cfd::PartitionSize& z : sizes) {
+    total_halo += z.halo;
+    total_neighbours += z.neighbours;
+    largest = std::max(largest, z.owned);
+    s.halo_worst = std::max(s.halo_worst, static_cast<double>(z.halo) / z.owned);
+    s.neighbours_max = std::max(s.neighbours_max, z.neighbours);
   }
-  s.imbalance = static_cast<double>(*std::max_element(own.begin(), own.end())) * parts / nc;
+  const int nc = mesh.num_cells();
+  s.imbalance = static_cast<double>(largest) * parts / nc;
   s.halo_total = static_cast<double>(total_halo) / nc;
   s.neighbours_mean = static_cast<double>(total_neighbours) / parts;
   for (int f = 0; f < mesh.num_interior_faces(); ++f)

@@ -125,6 +125,23 @@ TEST_P(CfdPartition, SubdomainsCoverTheMeshWithNodeHalosAndMatchingTraffic) {
     }
 }
 
+// partition_sizes (one pass, for statistics) against the subdomains themselves.
+TEST_P(CfdPartition, SizesEqualTheSubdomains) {
+  const int parts = GetParam();
+  const Mesh whole = Mesh::read(test::mesh_from_geo("hybrid", {}, "partition_sizes"));
+  const std::vector<int> part = partition_cells(whole, parts);
+  const std::vector<PartitionSize> sizes = partition_sizes(whole, part, parts);
+  ASSERT_EQ(sizes.size(), static_cast<std::size_t>(parts));
+  for (int r = 0; r < parts; ++r) {
+    const Subdomain s = extract_subdomain(whole, part, r);
+    const PartitionSize& z = sizes[static_cast<std::size_t>(r)];
+    EXPECT_EQ(z.owned, s.owned) << "partition " << r;
+    EXPECT_EQ(z.halo, s.mesh.num_cells() - s.owned) << "partition " << r;
+    EXPECT_EQ(z.neighbours, static_cast<int>(s.neighbours.size())) << "partition " << r;
+  }
+  EXPECT_THROW((void)partition_sizes(whole, std::vector<int>(3, 0), parts), std::runtime_error);
+}
+
 INSTANTIATE_TEST_SUITE_P(Parts, CfdPartition, ::testing::Values(1, 2, 3, 5));
 
 TEST(CfdPartitionErrors, RefusesImpossibleRequests) {

@@ -75,6 +75,37 @@ Layout layout(const Mesh& whole, const std::vector<int>& part, int rank) {
 
 }  // namespace
 
+std::vector<PartitionSize> partition_sizes(const Mesh& whole, const std::vector<int>& part,
+                                           int parts) {
+  if (part.size() != static_cast<std::size_t>(whole.num_cells()))
+    throw std::runtime_error("partition_sizes: " + std::to_string(part.size()) +
+                             " partition numbers for " + std::to_string(whole.num_cells()) +
+                             " cells");
+  const NodeCells around = node_cells(whole);
+  const auto np = static_cast<std::size_t>(parts);
+  std::vector<PartitionSize> out(np);
+  std::vector<std::vector<char>> neighbour(np, std::vector<char>(np, 0));
+  std::vector<int> seen(np, -1);  // the last cell counted in each partition's halo
+  for (int c = 0; c < whole.num_cells(); ++c) {
+    const auto p = static_cast<std::size_t>(part[c]);
+    ++out[p].owned;
+    // c is in the halo of every other partition owning a cell that shares a node with c.
+    for (int k = whole.cell_node_start[c]; k < whole.cell_node_start[c + 1]; ++k) {
+      const auto n = static_cast<std::size_t>(whole.cell_nodes[k]);
+      for (int j = around.start[n]; j < around.start[n + 1]; ++j) {
+        const auto q = static_cast<std::size_t>(part[around.cells[static_cast<std::size_t>(j)]]);
+        if (q == p || seen[q] == c) continue;
+        seen[q] = c;
+        ++out[q].halo;
+        neighbour[q][p] = 1;
+      }
+    }
+  }
+  for (std::size_t p = 0; p < np; ++p)
+    out[p].neighbours = static_cast<int>(std::count(neighbour[p].begin(), neighbour[p].end(), 1));
+  return out;
+}
+
 Subdomain extract_subdomain(const Mesh& whole, const std::vector<int>& part, int rank) {
   if (part.size() != static_cast<std::size_t>(whole.num_cells()))
     throw std::runtime_error("extract_subdomain: " + std::to_string(part.size()) +

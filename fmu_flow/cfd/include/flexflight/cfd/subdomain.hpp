@@ -40,6 +40,17 @@ struct Subdomain {
   std::vector<HaloNeighbour> neighbours;
 };
 
+/// One partition's size: own cells, halo cells (the other partitions' cells that share a node
+/// with an own cell, as extract_subdomain's halo) and the partitions they come from.
+struct PartitionSize {
+  int owned = 0, halo = 0, neighbours = 0;
+};
+
+/// The sizes of every partition in [0, parts) in one pass over the whole mesh (for partition
+/// statistics; extract_subdomain builds one partition's mesh).
+[[nodiscard]] std::vector<PartitionSize> partition_sizes(const Mesh& whole,
+                                                         const std::vector<int>& part, int parts);
+
 /// The partition `rank` of `whole` (part: partition of every cell, e.g. partition_cells).
 /// Throws std::runtime_error for a part vector of the wrong size or an empty partition.
 [[nodiscard]] Subdomain extract_subdomain(const Mesh& whole, const std::vector<int>& part,
