@@ -126,7 +126,8 @@ inline PressureFit fit(const Mesh& mesh, const std::vector<double>& pb, double p
 
 }  // namespace cone_incidence
 
-/// Meshes level n of cone3d.geo, runs the steady solution and measures.
+/// Meshes level n of the family (cone3d.geo or cone3d_structured.geo), runs the steady solution
+/// and measures.
 inline ConeIncidenceRun run_cone_incidence(int level, const ConeIncidenceCase& k = {}) {
   constexpr double deg = std::numbers::pi / 180.0;
   const std::string msh = cone_incidence::mesh(level, k.split, k.cone_deg, k.structured);
