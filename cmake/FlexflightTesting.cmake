@@ -56,10 +56,12 @@ endfunction()
 # tests/cfd/mpi_test_main.cpp), run by mpirun as one CTest test per rank count, <name>_np<n>.
 # mpirun gets --oversubscribe (ranks may exceed the cores) and --allow-run-as-root (CI runs as
 # root); each test reserves its ranks as CTest processors.
-# The sanitizer build: OpenMPI's own allocations that live until exit are no leaks of ours.
+# The sanitizer build: OpenMPI's own allocations that live until exit are no leaks of ours. The
+# slow unwinder: OpenMPI's plugins (unloaded at MPI_Finalize, built without frame pointers)
+# would end the fast unwinder's stacks before the libmpi frames the suppressions name.
 if(FF_SANITIZE)
   set(FF_MPI_TEST_ENVIRONMENT
-      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan_openmpi.supp")
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan_openmpi.supp:fast_unwind_on_malloc=0")
 else()
   set(FF_MPI_TEST_ENVIRONMENT "")
 endif()

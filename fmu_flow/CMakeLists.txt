@@ -2,3 +2,5 @@
 add_subdirectory(cfd)
 add_subdirectory(aero)
 add_subdirectory(motion)
+add_subdirectory(cfd_flow)
+add_subdirectory(cfd_job)

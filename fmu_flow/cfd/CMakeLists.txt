@@ -43,6 +43,6 @@ add_library(ff_cfd_mpi
 target_link_libraries(ff_cfd_mpi PUBLIC ff_cfd MPI::MPI_CXX PRIVATE ff_metis)
 ff_target_warnings(ff_cfd_mpi)
 
-add_executable(flexflight-cfd app/main.cpp)
-target_link_libraries(flexflight-cfd PRIVATE ff_cfd_mpi CLI11::CLI11)
+add_executable(flexflight-cfd app/main.cpp app/serve.cpp)
+target_link_libraries(flexflight-cfd PRIVATE ff_cfd_mpi ff_cfd_flow_mpi ff_cfd_job CLI11::CLI11)
 ff_target_warnings(flexflight-cfd)

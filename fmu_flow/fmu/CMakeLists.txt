@@ -57,8 +57,13 @@ foreach(geo IN LISTS flow_example_geos)
 endforeach()
 
 add_fmu(Flow IDENTIFIER Flow
-  SOURCES flow_model.cpp flow_model_cfd.cpp cfd_flow.cpp
-  LIBRARIES ff_aero ff_cfd ff_mesh_motion
+  SOURCES flow_model.cpp flow_model_cfd.cpp cfd_job_client.cpp job_process.cpp
+  LIBRARIES ff_aero ff_cfd_flow ff_cfd_job
   RESOURCES ${flow_res}
   RESOURCE_FILES ${arl_coefficients} ${flow_cfd_mesh} ${flow_modal_files}
   ${flow_modal_depends})
+
+# cfd_ranks > 1 starts flexflight-cfd --serve: with cfd_server empty and no FLEXFLIGHT_CFD in the
+# environment, the build tree's, when it exists (cfd_job_client.cpp).
+target_compile_definitions(Flow_model PRIVATE
+  FF_FLEXFLIGHT_CFD_BUILD="$<TARGET_FILE:flexflight-cfd>")

@@ -51,6 +51,7 @@ void FlowModel::register_units_and_types() {
   const double deg = 180.0 / std::numbers::pi;
   t.add_unit({"m", base(0, 1, 0), {{"mm", 1000.0, 0.0}}});
   t.add_unit({"m2", base(0, 2, 0), {}});
+  t.add_unit({"s", base(0, 0, 1), {}});
   t.add_unit({"m/s", base(0, 1, -1), {}});
   t.add_unit({"N", base(1, 1, -2), {}});
   t.add_unit({"N.m", base(1, 2, -2), {}});
@@ -194,6 +195,12 @@ void FlowModel::check_work_bounds() const {
   at_most("cfd_inner_iterations", cfd_settings_.inner_iterations, 100'000);
   at_most("cfd_steady_iterations", cfd_settings_.steady_iterations, 1'000'000);
   at_most("cfd_threads", cfd_settings_.threads, 256);
+  at_most("cfd_ranks", cfd_ranks_, kMaxCfdRanks);
+  if (cfd_ranks_ < 1)
+    throw std::invalid_argument("cfd_ranks must be >= 1, got " + std::to_string(cfd_ranks_));
+  if (!(cfd_timeout_ > 0) || !std::isfinite(cfd_timeout_))
+    throw std::invalid_argument("cfd_timeout must be > 0 and finite, got " +
+                                std::to_string(cfd_timeout_));
   if (!(cfd_settings_.cfl > 0) || !std::isfinite(cfd_settings_.cfl))
     throw std::invalid_argument("cfd_cfl must be > 0 and finite, got " +
                                 std::to_string(cfd_settings_.cfl));
@@ -303,6 +310,7 @@ void FlowModel::exit_initialization() {
   if (model_ != Cfd || !cfd_ || cfd_signature() != cfd_solved_for_) build();
   stepping_ = true;
   compute_outputs();
+  cfd_started_ = cfd_ != nullptr;  // the steady start is this one
 }
 
 FlowModel::InputVector FlowModel::inputs() const {
@@ -357,8 +365,11 @@ void FlowModel::compute_outputs() {
     // rigid body's outputs reached v_B) is its own steady solution with zero loads: nothing is
     // solved (the solver's stop on a residual rising from zero would refuse it), and the
     // first solve at a non-zero airspeed starts from that free stream.
+    // After exitInitializationMode the start is fixed: the inputs an importer sets before the
+    // first doStep are that step's (a Gauss-Seidel master gives the end-of-step state), and
+    // solving the steady flow again there would only cost time.
     const bool at_rest = cfd_steps_ == 0 && !(fc.speed > 0);
-    if (cfd_steps_ == 0 && !at_rest && cfd_signature() != cfd_solved_for_) {
+    if (cfd_steps_ == 0 && !at_rest && !cfd_started_ && cfd_signature() != cfd_solved_for_) {
       const CfdLoads& l = cfd_->steady(cfd_inputs(air, 0.0));
       cfd_inner_used_ = l.inner_iterations;
       cfd_solved_for_ = cfd_signature();

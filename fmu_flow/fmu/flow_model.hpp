@@ -8,7 +8,9 @@
 // modal.q, modal.qdot (the Modal FMU's outputs), output modal.Q.
 #pragma once
 
-#include "cfd_flow.hpp"
+#include <flexflight/cfd_flow/cfd_flow.hpp>
+
+#include "cfd_backend.hpp"
 
 #include <flexflight/aero/coefficient_model.hpp>
 #include <flexflight/aero/modal_strips.hpp>
@@ -32,6 +34,7 @@ class FlowModel final : public fmi::Model {
   void compute_outputs() override;
   void save_state(md::ByteWriter& out) const override;
   void restore_state(md::ByteReader& in) override;
+  void terminate() override;  // model = cfd: logs the CFD's cost per step (info)
 
   enum Choice { Coefficients = 1, Strip = 2, Cfd = 3 };
 
@@ -71,9 +74,18 @@ class FlowModel final : public fmi::Model {
   // model = cfd
   std::string mesh_file_ = "flow_cfd_body.msh";
   CfdSettings cfd_settings_;
+  int cfd_ranks_ = 1;  ///< 1: the solver in this process; > 1: an MPI job (cfd_job_client.hpp)
+  std::string cfd_mpirun_ = "mpirun", cfd_server_;
+  double cfd_timeout_ = 600.0;  // s
+  static constexpr int kMaxCfdRanks = 4096;
   int vtk_every_ = 0;
   std::string vtk_prefix_ = "flow_cfd";
   int cfd_steps_ = 0, cfd_inner_used_ = 0, cfd_cells_ = 0;
+  int cfd_unconverged_steps_ = 0;
+  double cfd_worst_inner_drop_ = 0.0;  // orders
+  double cfd_step_seconds_ = 0.0;      // wall time of the physical steps (not in the FMU state)
+  int cfd_timed_steps_ = 0;
+  bool cfd_started_ = false;  // exitInitializationMode solved the steady start
   // Inputs
   Vec3 r_I_{}, v_B_{}, omega_B_{};
   std::array<double, 4> quat_{1.0, 0.0, 0.0, 0.0};
@@ -89,7 +101,7 @@ class FlowModel final : public fmi::Model {
   std::unique_ptr<aero::CoefficientModel> coefficients_;
   std::unique_ptr<aero::StripModel> strip_;
   std::unique_ptr<aero::ModalStrips> modal_;
-  std::unique_ptr<CfdFlow> cfd_;
+  std::unique_ptr<CfdBackend> cfd_;
   std::vector<double> cfd_solved_for_;  ///< cfd_signature() of the last steady solution
   // After initialization the parameters are fixed, so without the CFD (no state) the outputs
   // are a function of the inputs alone: the inputs they were last computed for, to skip

@@ -2,11 +2,16 @@
 // FMU state of the CFD solution (cfd_flow.hpp does the work).
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
+#include "cfd_job_client.hpp"
 #include "flow_model.hpp"
 
 namespace ff::flow {
@@ -28,6 +33,11 @@ void FlowModel::register_cfd_parameters() {
          "orders of residual drop that end the sub-iterations")
       .parameter()
       .min(0.0);
+  t.real("cfd_inner_load_tolerance", cfd_settings_.inner_load_tolerance,
+         "also end the sub-iterations when the loads' estimated error is below this, relative "
+         "(0: the residual drop alone)")
+      .parameter()
+      .min(0.0);
   t.integer("cfd_order", cfd_settings_.order, "spatial order, 1 or 2").parameter().min(1).max(2);
   t.integer("cfd_steady_iterations", cfd_settings_.steady_iterations,
             "iterations of the initial steady solution, at most (0: start from the free stream)")
@@ -38,6 +48,25 @@ void FlowModel::register_cfd_parameters() {
       .parameter()
       .min(0.0);
   t.integer("cfd_threads", cfd_settings_.threads, "CFD worker threads").parameter().min(1);
+  t.integer("cfd_ranks", cfd_ranks_,
+            "MPI ranks of the CFD: 1 = the solver inside the FMU; N > 1 = a separate job "
+            "(cfd_mpirun -np N cfd_server --serve), cfd_threads threads per rank")
+      .parameter()
+      .min(1)
+      .max(kMaxCfdRanks);
+  t.string("cfd_mpirun", cfd_mpirun_,
+           "MPI launcher of the CFD job (cfd_ranks > 1): a path or a name on PATH")
+      .parameter();
+  t.string("cfd_server", cfd_server_,
+           "flexflight-cfd of the CFD job (cfd_ranks > 1); empty: $FLEXFLIGHT_CFD, else the "
+           "build tree's, else flexflight-cfd on PATH")
+      .parameter();
+  t.real("cfd_timeout", cfd_timeout_,
+         "CFD job (cfd_ranks > 1): longest wait for its start-up and for each reply; no reply "
+         "in time ends the job and gives fmi2Error")
+      .parameter()
+      .unit("s")
+      .min(0.0);
   t.integer("vtk_every", vtk_every_, "write the CFD fields every k communication steps (0: never)")
       .parameter()
       .min(0);
@@ -47,6 +76,13 @@ void FlowModel::register_cfd_parameters() {
             "sub-iterations of the last step (initialization: steady iterations)")
       .output();
   t.integer("cfd_cells", cfd_cells_, "cells of the CFD mesh").output();
+  t.integer("cfd_unconverged_steps", cfd_unconverged_steps_,
+            "steps so far whose sub-iterations ended at cfd_inner_iterations, short of "
+            "cfd_inner_drop and cfd_inner_load_tolerance")
+      .output();
+  t.real("cfd_worst_inner_drop", cfd_worst_inner_drop_,
+         "smallest residual drop (orders) of those steps (0 when there are none)")
+      .output();
 }
 
 void FlowModel::build_cfd() {
@@ -56,23 +92,51 @@ void FlowModel::build_cfd() {
   } catch (const std::exception& e) {
     throw std::invalid_argument("mesh_file = '" + mesh_file_ + "': " + e.what());
   }
-  std::unique_ptr<modal::ModalData> data;
+  std::filesystem::path path;  // the modal file, when n_modes > 0
   if (n_modes_ > 0) {
-    std::filesystem::path path;
     try {
       path = context().resolve(modal_file_);
     } catch (const std::exception& e) {
       throw std::invalid_argument("modal_file = '" + modal_file_ + "': " + e.what());
     }
+  }
+  cfd_.reset();  // a job of the last build ends before the next starts
+  if (cfd_ranks_ > 1) {
+    // The job reads the mesh and the modal file itself, on every rank.
+    CfdJobOptions options;
+    options.ranks = cfd_ranks_;
+    options.mpirun = cfd_mpirun_;
+    options.server = cfd_server_;
+    options.timeout = cfd_timeout_;
+    cfd_job::InitRequest init;
+    init.mesh_file = mesh.string();
+    init.x_cg = x_cg_;
+    init.settings = cfd_settings_;
+    init.modal_file = path.string();
+    init.n_modes = n_modes_;
+    cfd_ = std::make_unique<CfdJob>(options, init);
+    cfd_cells_ = static_cast<int>(cfd_->cells());
+    cfd_steps_ = 0;
+    cfd_unconverged_steps_ = cfd_timed_steps_ = 0;
+    cfd_worst_inner_drop_ = cfd_step_seconds_ = 0.0;
+    cfd_started_ = false;
+    return;
+  }
+  std::unique_ptr<modal::ModalData> data;
+  if (n_modes_ > 0) {
     data = std::make_unique<modal::ModalData>(modal::read_modal_data(path));
     if (data->modes.size() < static_cast<std::size_t>(n_modes_))
       throw std::invalid_argument("n_modes = " + std::to_string(n_modes_) + " but modal_file " +
                                   path.string() + " has " + std::to_string(data->modes.size()) +
                                   " modes");
   }
-  cfd_ = std::make_unique<CfdFlow>(mesh, x_cg_, cfd_settings_, data.get(), n_modes_);
-  cfd_cells_ = cfd_->cells();
+  cfd_ = std::make_unique<InProcessCfd>(
+      std::make_unique<CfdFlow>(mesh, x_cg_, cfd_settings_, data.get(), n_modes_));
+  cfd_cells_ = static_cast<int>(cfd_->cells());
   cfd_steps_ = 0;
+  cfd_unconverged_steps_ = cfd_timed_steps_ = 0;
+  cfd_worst_inner_drop_ = cfd_step_seconds_ = 0.0;
+  cfd_started_ = false;
 }
 
 CfdInputs FlowModel::cfd_inputs(const atmosphere::AtmosphereState& air, double h) const {
@@ -108,10 +172,12 @@ std::vector<double> FlowModel::cfd_signature() const {
                         cfd_settings_.cfl,
                         static_cast<double>(cfd_settings_.inner_iterations),
                         cfd_settings_.inner_drop,
+                        cfd_settings_.inner_load_tolerance,
                         static_cast<double>(cfd_settings_.order),
                         static_cast<double>(cfd_settings_.steady_iterations),
                         cfd_settings_.steady_drop,
                         static_cast<double>(cfd_settings_.threads),
+                        static_cast<double>(cfd_ranks_),
                         static_cast<double>(std::hash<std::string>{}(mesh_file_)),
                         static_cast<double>(std::hash<std::string>{}(modal_file_))};
   s.insert(s.end(), wind_I_.begin(), wind_I_.end());
@@ -125,15 +191,43 @@ std::vector<double> FlowModel::cfd_signature() const {
 }
 
 void FlowModel::advance_cfd(double h) {
+  const auto start = std::chrono::steady_clock::now();
   const atmosphere::AtmosphereState air = air_at_altitude();
   const CfdLoads& l = cfd_->step(cfd_inputs(air, h), h);
   cfd_inner_used_ = l.inner_iterations;
+  const CfdInnerStatistics& inner = cfd_->inner_statistics();
+  cfd_unconverged_steps_ = inner.unconverged;
+  cfd_worst_inner_drop_ = inner.worst_drop;
   ++cfd_steps_;
+  cfd_step_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ++cfd_timed_steps_;
   if (vtk_every_ > 0 && cfd_steps_ % vtk_every_ == 0) {
     const Eigen::Vector3d v(v_B_[0], v_B_[1], v_B_[2]);
     cfd_->write_vtk(vtk_prefix_ + "_" + std::to_string(cfd_steps_), air.pressure,
                     0.5 * air.density * v.squaredNorm());
   }
+}
+
+void FlowModel::terminate() {
+  if (!cfd_ || cfd_timed_steps_ == 0) return;
+  // The cost of a physical step by part; the exchange is what the step took beyond the CFD's
+  // own parts: the FMU's inputs and outputs and, with a job, the socket and the broadcast.
+  const CfdStepCost& c = cfd_->cost();
+  const CfdInnerStatistics& inner = cfd_->inner_statistics();
+  const double n = cfd_timed_steps_, ms = 1e3 / n;
+  const double parts = c.motion + c.geometry + c.iterations + c.loads;
+  std::ostringstream m;
+  m << std::fixed << std::setprecision(2) << "CFD: " << cfd_timed_steps_ << " physical steps of "
+    << cfd_cells_ << " cells, " << cfd_step_seconds_ * ms << " ms a step: mesh motion "
+    << c.motion * ms << ", geometry and GCL " << c.geometry * ms << ", sub-iterations "
+    << c.iterations * ms << ", loads and Q " << c.loads * ms << ", FMU exchange "
+    << std::max(0.0, cfd_step_seconds_ - parts) * ms << " ms; " << inner.unconverged << " of "
+    << inner.steps << " steps missed the inner tolerance";
+  if (inner.unconverged > 0)
+    m << std::setprecision(3) << " (smallest residual drop " << inner.worst_drop
+      << " orders, largest estimated load error " << inner.worst_load_error << ")";
+  logger().info(m.str());
 }
 
 void FlowModel::save_state(md::ByteWriter& out) const {
@@ -149,7 +243,7 @@ void FlowModel::save_state(md::ByteWriter& out) const {
 void FlowModel::restore_state(md::ByteReader& in) {
   // The restored outputs are the saved ones, and the state may be one of initialization mode
   // (parameters still open): no memo until the next exitInitializationMode.
-  computed_valid_ = stepping_ = false;
+  computed_valid_ = stepping_ = cfd_started_ = false;
   const auto steps = in.get<std::int32_t>();
   std::vector<double> solved_for = in.get_vector<double>();
   const bool has_cfd = in.get<bool>();

@@ -90,6 +90,7 @@ int run_command(const RunArgs& a) {
   master::BuildOptions bo;
   bo.sink = master::stderr_log_sink(min_status);
   bo.fmu_debug_logging = a.log_level == "debug";
+  bo.fmu_info_logging = a.log_level == "info";
   bo.settings = a.settings;
   bo.notes = &notes;
   try {

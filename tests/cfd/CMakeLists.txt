@@ -55,8 +55,8 @@ ff_add_mpi_gtest(cfd_halo_exchange RANKS 2 3 4 SOURCES test_halo_exchange.cpp mp
 ff_add_mpi_gtest(cfd_distributed_residual RANKS 1 2 3
   SOURCES test_distributed_residual.cpp mpi_test_main.cpp LIBRARIES ff_cfd_mpi LABELS unit
   TIMEOUT 120)
-ff_add_gtest(cfd_distributed_steady SOURCES test_distributed_steady.cpp LABELS integration
+ff_add_gtest(cfd_distributed_case SOURCES test_distributed_case.cpp LABELS integration
   TIMEOUT 300 ENVIRONMENT FF_CFD_EXE=$<TARGET_FILE:flexflight-cfd> FF_MPIEXEC=${MPIEXEC_EXECUTABLE}
   ${FF_MPI_TEST_ENVIRONMENT})
-add_dependencies(cfd_distributed_steady flexflight-cfd)
-set_tests_properties(cfd_distributed_steady PROPERTIES PROCESSORS 2)
+add_dependencies(cfd_distributed_case flexflight-cfd)
+set_tests_properties(cfd_distributed_case PROPERTIES PROCESSORS 2)

@@ -63,3 +63,22 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/tests/support/CMakeLists.txt AND TARGET Flow_fmu
   add_test(NAME flow_cfd_pitch_fine COMMAND flow_cfd_pitch --gtest_color=no)
   ff_set_test_properties(flow_cfd_pitch_fine 3600 "validation;long" "FF_PITCH_N=2;FF_PITCH_PLUNGE=1")
 endif()
+
+# model = cfd with cfd_ranks = 2: the CFD as a separate MPI job started by the FMU (FMU state
+# through the job, a killed job, a hung job, bad cfd_server / cfd_mpirun). The FMU finds the
+# build tree's flexflight-cfd itself (cfd_server empty).
+if(EXISTS ${PROJECT_SOURCE_DIR}/tests/support/CMakeLists.txt AND TARGET Flow_fmu
+   AND TARGET flexflight-cfd)
+  ff_add_gtest(flow_cfd_job
+    SOURCES test_flow_cfd_job.cpp
+    LIBRARIES ff_fmu_testing
+    LABELS fmu TIMEOUT 120)
+  add_dependencies(flow_cfd_job Flow_fmu flexflight-cfd)
+  set_tests_properties(flow_cfd_job PROPERTIES PROCESSORS 2)
+endif()
+
+# The CFD job's wire (ff_cfd_job) alone: messages, end of file, short frames, timeouts.
+ff_add_gtest(cfd_job_channel
+  SOURCES test_cfd_job_channel.cpp
+  LIBRARIES ff_cfd_job
+  LABELS unit TIMEOUT 60)

@@ -1,6 +1,6 @@
 #pragma once
-// The spatial options CfdFlow (fmu_flow/fmu/cfd_flow.cpp) gives its solver, for the tests that
-// run ff_cfd alone as the reference of a Flow FMU run with model = cfd.
+// The spatial options CfdFlow (fmu_flow/cfd_flow/src/cfd_flow.cpp) gives its solver, for the tests
+// that run ff_cfd alone as the reference of a Flow FMU run with model = cfd.
 #include <algorithm>
 
 #include <flexflight/cfd/mesh.hpp>

@@ -16,6 +16,18 @@ ff_add_gtest(integration_cfd_free_flight
 add_dependencies(integration_cfd_free_flight arl_finner_ssp flexflight flexflight-cfd Flow_fmu
                  RigidBody_fmu)
 
+# The Flow FMU's CFD as an MPI job (cfd_ranks = 2) against the in-process solver over 5 coupled
+# steps of the ARL system.
+ff_add_gtest(integration_cfd_job_ranks
+  SOURCES test_cfd_job_ranks.cpp
+  LIBRARIES ff_test_support
+  LABELS integration TIMEOUT 120
+  ENVIRONMENT "FF_FLEXFLIGHT=$<TARGET_FILE:flexflight>"
+              "FF_ARL_SSP=$<TARGET_PROPERTY:arl_finner_ssp,FF_SSP_FILE>")
+add_dependencies(integration_cfd_job_ranks arl_finner_ssp flexflight flexflight-cfd Flow_fmu
+                 RigidBody_fmu)
+set_tests_properties(integration_cfd_job_ranks PROPERTIES PROCESSORS 2)
+
 # The ARL finner's CFD flight against the coefficient model fed by the CFD's steady sweep
 # (about 15 min on 2 cores): `ctest -L long -R arl_cfd`.
 ff_add_command_test(integration_arl_cfd_validation

@@ -21,12 +21,17 @@
 // the speed within 0.05 %.
 //
 // Also: a second, shorter run repeats the first steps bit for bit (the FMU is deterministic with
-// 2 threads).
+// 2 threads), and with --log-level info its log ends with the CFD's cost per step, whose parts
+// add up to the step.
 #include "fmu_testing.hpp"
 
 #include <Eigen/Dense>
 
 #include <gtest/gtest.h>
+
+#include <regex>
+
+#include "csv_columns.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -43,7 +48,7 @@
 
 namespace {
 
-using Columns = std::map<std::string, std::vector<double>>;
+using ff::testing::Columns;
 
 std::string env(const char* name) {
   const char* v = std::getenv(name);
@@ -51,26 +56,7 @@ std::string env(const char* name) {
   return v;
 }
 
-Columns read_csv(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file);
-  std::string line, cell;
-  std::vector<std::string> names;
-  Columns cols;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    if (names.empty()) {
-      while (std::getline(ss, cell, ',')) names.push_back(cell);
-      continue;
-    }
-    for (const auto& n : names) {
-      std::getline(ss, cell, ',');
-      cols[n].push_back(std::stod(cell));
-    }
-  }
-  return cols;
-}
+Columns read_csv(const std::string& file) { return ff::testing::read_csv_columns(file); }
 
 double run(const std::string& cmd, const std::string& log) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -145,7 +131,7 @@ const Flights& flights() {
     }
     const std::string table = std::filesystem::absolute("table.csv").string();
     out.wall_cfd = run(flight(kCfd, "cfd.csv", kStop), "cfd.log");
-    run(flight(kCfd, "cfd_repeat.csv", 20 * kStep), "cfd_repeat.log");
+    run(flight(kCfd, "cfd_repeat.csv", 20 * kStep) + " --log-level info", "cfd_repeat.log");
     run(flight("--set flow.model=coefficients --set flow.coefficients_file=" + table +
                    " --set flow.fin_cant=1",
                "table_flight.csv", kStop),
@@ -237,6 +223,29 @@ TEST(CfdFreeFlight, RepeatsBitForBit) {
     for (std::size_t i = 0; i < t.size(); ++i)
       EXPECT_EQ(values[i], f.cfd.at(name)[i]) << name << " at t = " << t[i];
   }
+}
+
+// "CFD: 20 physical steps of N cells, T ms a step: mesh motion a, geometry and GCL b,
+// sub-iterations c, loads and Q d, FMU exchange e ms; ..." (fmu_flow/fmu/flow_model_cfd.cpp).
+TEST(CfdFreeFlight, LogsTheCostPerStep) {
+  (void)flights();
+  std::ifstream in("cfd_repeat.log");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string log = text.str();
+  const std::regex line(
+      "CFD: 20 physical steps of ([0-9]+) cells, ([0-9.]+) ms a step: mesh motion ([0-9.]+), "
+      "geometry and GCL ([0-9.]+), sub-iterations ([0-9.]+), loads and Q ([0-9.]+), FMU "
+      "exchange ([0-9.]+) ms");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, line)) << log;
+  std::printf("  %s\n", m.str().c_str());
+  double parts = 0.0;
+  for (int k = 3; k <= 7; ++k) parts += std::stod(m[k].str());
+  const double step = std::stod(m[2].str()), iterations = std::stod(m[5].str());
+  EXPECT_NEAR(parts, step, 0.01 * step + 0.02);  // the parts as printed (2 decimals)
+  EXPECT_GT(iterations, 0.5 * step);             // the sub-iterations are most of a step
+  EXPECT_EQ(log.find("logCalls"), std::string::npos) << "info must not trace the calls";
 }
 
 }  // namespace

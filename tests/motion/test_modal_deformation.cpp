@@ -112,6 +112,41 @@ TEST_F(SlenderBody, BendingOfAFewMillimetresStaysValid) {
   EXPECT_GT(worst.min_ratio, 0.5);
 }
 
+// A partition of a distributed mesh deforms only its nodes (targets), from the whole wall: each
+// target must get exactly (bit for bit) what the deformation of the whole mesh gives it, or two
+// partitions sharing a node would place it differently. Targets: every third node in reverse
+// order (wall, far-field and interior nodes), by the tree and by the direct sum.
+TEST_F(SlenderBody, TargetNodesGetTheWholeMeshDeformation) {
+  const ff::modal::ModalData data = write_and_read_modes();
+  Eigen::VectorXd q(2), qdot(2);
+  q << 0.0045, -0.001;
+  qdot << 0.5, 0.2;
+  std::vector<int> targets;
+  for (int i = static_cast<int>(mesh_->nodes.size()) - 1; i >= 0; i -= 3) targets.push_back(i);
+  DeformerOptions unchecked;
+  unchecked.check_validity = false;
+  for (const bool direct : {false, true}) {
+    ElasticDeformer whole(*mesh_, placement(), &data);
+    ElasticDeformer part(*mesh_, placement(), &data, unchecked, targets);
+    whole.set_direct(direct);
+    part.set_direct(direct);
+    const DeformedMesh& w = whole.deform_modal(q, qdot);
+    const DeformedMesh& p = part.deform_modal(q, qdot);
+    ASSERT_EQ(p.nodes.size(), targets.size());
+    int differ = 0;
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+      differ += p.nodes[k] != w.nodes[at(targets[k])] ? 1 : 0;
+      differ += p.velocity[k] != w.velocity[at(targets[k])] ? 1 : 0;
+    }
+    std::printf("%s: %zu target nodes of %zu, %d differ from the whole mesh's deformation\n",
+                direct ? "direct sum" : "tree", targets.size(), mesh_->nodes.size(), differ);
+    EXPECT_EQ(differ, 0);
+    EXPECT_EQ(p.alpha, w.alpha);
+  }
+  EXPECT_THROW(ElasticDeformer(*mesh_, placement(), &data, DeformerOptions{}, targets),
+               std::invalid_argument);  // the validity check needs the whole mesh
+}
+
 TEST_F(SlenderBody, ExcessiveBendingIsRefusedNamingTheCell) {
   const ff::modal::ModalData data = write_and_read_modes();
   ElasticDeformer d(*mesh_, placement(), &data);

@@ -1,5 +1,6 @@
 #pragma once
-// A numeric CSV as written by `flexflight run` (one header line, then numbers), read by column.
+// A numeric CSV as written by `flexflight run` (one header line, then numbers; empty and '#'
+// lines skipped), read by column.
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -16,11 +17,16 @@ inline Columns read_csv_columns(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read " + file);
   std::string line, cell;
-  std::getline(in, line);
+  auto next = [&] {  // the next line that is neither empty nor a '#' comment
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') return true;
+    return false;
+  };
+  next();
   std::vector<std::string> names;
   for (std::stringstream ss(line); std::getline(ss, cell, ',');) names.push_back(cell);
   Columns cols;
-  while (std::getline(in, line)) {
+  while (next()) {
     std::stringstream ss(line);
     for (const auto& n : names) {
       std::getline(ss, cell, ',');

@@ -1,5 +1,6 @@
 // flexflight-cfd: runs a CFD case (or a sweep) from a config file; under mpirun with several
-// ranks, a steady case on a partitioned mesh (distributed_case.hpp).
+// ranks, a steady case on a partitioned mesh (distributed_case.hpp); with --serve <socket>, the
+// CFD job of a Flow FMU with cfd_ranks > 1 (serve.hpp).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <ostream>
@@ -8,6 +9,7 @@
 #include <flexflight/cfd/distributed_case.hpp>
 #include <flexflight/cfd/mpi_session.hpp>
 #include <flexflight/cfd/sweep.hpp>
+#include "serve.hpp"
 
 namespace {
 
@@ -55,13 +57,29 @@ int main(int argc, char** argv) {
   std::string config_path;
   std::vector<std::string> overrides;
   int threads = 0;
-  app.add_option("config", config_path, "case file (key = value lines)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  std::string serve_socket;
+  auto* config = app.add_option("config", config_path, "case file (key = value lines)")
+                     ->check(CLI::ExistingFile);
+  auto* serve = app.add_option("--serve", serve_socket,
+                               "serve a Flow FMU over this Unix socket (under mpirun; "
+                               "fmu_flow/README.md, cfd_ranks)");
+  config->excludes(serve);
   app.add_option("-s,--set", overrides, "override a key: key=value (repeatable)");
   app.add_option("-t,--threads", threads,
                  "threads (overrides the case file; per rank under mpirun)");
   CLI11_PARSE(app, argc, argv);
+  if (!serve_socket.empty()) {
+    try {
+      return ff::cfd_serve::run_serve(argc, argv, serve_socket, threads);
+    } catch (const std::exception& e) {  // before the job could start (MPI_Init)
+      std::cerr << "flexflight-cfd --serve: " << e.what() << '\n';
+      return 1;
+    }
+  }
+  if (config_path.empty()) {
+    std::cerr << "flexflight-cfd: a case file (config) or --serve <socket> is required\n";
+    return 1;
+  }
   // One process (no launcher, or mpirun -np 1): the serial solver, no MPI call at all.
   if (ff::cfd::launcher_ranks() > 1)
     return run_distributed(argc, argv, config_path, overrides, threads);

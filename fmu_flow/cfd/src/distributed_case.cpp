@@ -11,33 +11,20 @@
 #include <string>
 #include <vector>
 
-#include <flexflight/cfd/cell_partition.hpp>
 #include <flexflight/cfd/history_writer.hpp>
 #include <flexflight/cfd/mpi_coupling.hpp>
 #include <flexflight/cfd/subdomain.hpp>
+#include <flexflight/cfd/sweep.hpp>
 #include <flexflight/cfd/vtk_writer.hpp>
 
 namespace ff::cfd {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Rank 0 partitions the whole mesh and sends the partition numbers to all; every rank keeps
-// its part. The whole mesh is freed on return.
-Subdomain read_partition(const CaseSetup& s, MPI_Comm comm, int rank, int size) {
+// Every rank reads the whole mesh and keeps its partition; the whole mesh is freed on return.
+Subdomain read_partition(const CaseSetup& s, MPI_Comm comm) {
   const Mesh whole = Mesh::read(s.mesh.string(), mesh_options(s));
-  std::vector<int> part;
-  std::string error;
-  if (rank == 0) try {
-      part = partition_cells(whole, size);
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  int failed = error.empty() ? 0 : 1;
-  MPI_Bcast(&failed, 1, MPI_INT, 0, comm);
-  if (failed != 0) throw std::runtime_error(rank == 0 ? error : "partitioning failed on rank 0");
-  part.resize(static_cast<std::size_t>(whole.num_cells()));
-  MPI_Bcast(part.data(), whole.num_cells(), MPI_INT, 0, comm);
-  return extract_subdomain(whole, part, rank);
+  return distribute_mesh(whole, comm);
 }
 
 // Own and halo cells of every rank, on rank 0's log.
@@ -83,36 +70,23 @@ void write_surface(const std::string& prefix, const Subdomain& sub, const std::v
   write_surface_pvtp(prefix + "_surface.pvtp", pieces);
 }
 
-}  // namespace
-
-CaseResult run_distributed_case(const CaseSetup& s, MPI_Comm comm, std::ostream& log) {
-  if (s.time_step > 0.0 || !s.sweep_mach.empty() || !s.sweep_alpha_deg.empty())
-    throw std::runtime_error(
-        "flexflight-cfd on several MPI ranks runs steady cases only (time_step, sweep_mach and "
-        "sweep_alpha need one process)");
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
+// One case (steady, or time_steps physical steps) on this rank's partition.
+CaseResult solve_partition(const CaseSetup& s, const Subdomain& sub, MpiCoupling& coupling,
+                           ThreadPool& pool, std::ostream& log) {
+  const int rank = coupling.rank(), size = coupling.size();
   const auto start = std::chrono::steady_clock::now();
   auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  const Subdomain sub = read_partition(s, comm, rank, size);
   const Mesh& mesh = sub.mesh;
-  log << "mesh " << s.mesh.string() << ": " << sub.total_cells << " cells\n";
-  log_partition(sub, comm, rank, size, log);
-  MpiCoupling coupling(comm, sub);
-
   const double alpha = s.alpha_deg * kDeg, beta = s.beta_deg * kDeg;
   const Vec5 inf = freestream_primitive(s.gas, s.mach, alpha, beta, s.pressure, s.temperature);
   const double q_inf = 0.5 * inf[0] * inf.segment<3>(1).squaredNorm();
-  ThreadPool pool(s.threads);
   BoundaryConditions bc(mesh, s.gas, inf);
   Solver solver(mesh, s.gas, bc, s.spatial, s.solver, pool, &coupling);
   solver.initialise(inf);
   std::unique_ptr<HistoryWriter> hist;
   if (rank == 0) hist = std::make_unique<HistoryWriter>(s.output + "_history.csv");
-  const double setup_seconds = seconds();
   CaseResult result;
   result.cells = static_cast<int>(sub.total_cells);
   auto forces = [&] {
@@ -124,8 +98,15 @@ CaseResult run_distributed_case(const CaseSetup& s, MPI_Comm comm, std::ostream&
     if (hist) hist->write(r, solver.time(), seconds(), result.forces);
     log_progress(log, r, result.forces);
   };
+  int iterations = 0;
   try {
-    result.steady = solver.run_steady(monitor);
+    if (s.time_step > 0.0) {  // physical steps (BDF2 dual time) on the fixed mesh
+      for (int n = 0; n < s.time_steps; ++n) iterations += solver.advance(s.time_step, monitor);
+      result.steady.iterations = iterations;
+    } else {
+      result.steady = solver.run_steady(monitor);
+      iterations = result.steady.iterations;
+    }
   } catch (const NonPhysicalStateError& e) {  // thrown on every rank
     log << "stopped: " << e.what() << "\nwriting the last good solution to " << s.output
         << "_lastgood.pvtu\n";
@@ -137,11 +118,9 @@ CaseResult run_distributed_case(const CaseSetup& s, MPI_Comm comm, std::ostream&
     write_volume(s.output + "_diverged", sub, s.gas, solver.primitive(), rank, size);
     throw;
   }
-  const int iterations = result.steady.iterations;
   result.wall_seconds = seconds();
-  const double solve_seconds = result.wall_seconds - setup_seconds;
   result.microseconds_per_cell_iteration =
-      iterations > 0 ? 1e6 * solve_seconds /
+      iterations > 0 ? 1e6 * result.wall_seconds /
                            (static_cast<double>(iterations) * static_cast<double>(sub.total_cells))
                      : 0.0;
   StateField r;  // forces of the final state
@@ -151,12 +130,41 @@ CaseResult run_distributed_case(const CaseSetup& s, MPI_Comm comm, std::ostream&
     write_volume(s.output, sub, s.gas, solver.primitive(), rank, size);
     write_surface(s.output, sub, solver.spatial().boundary_pressure(), inf[4], q_inf, rank, size);
   }
-  log << "done: " << iterations << " iterations, residual drop " << result.steady.orders_dropped
-      << " orders" << (result.steady.converged ? " (converged)" : "") << ", " << result.wall_seconds
-      << " s (" << setup_seconds << " s reading and partitioning), "
-      << result.microseconds_per_cell_iteration << " us/cell/iteration on " << size << " ranks, CD "
-      << result.forces.cd << ", CL " << result.forces.cl << '\n';
+  log << "done: " << iterations << " iterations";
+  if (s.time_step > 0.0)
+    log << " in " << s.time_steps << " steps of " << s.time_step << " s";
+  else
+    log << ", residual drop " << result.steady.orders_dropped << " orders"
+        << (result.steady.converged ? " (converged)" : "");
+  log << ", " << result.wall_seconds << " s, " << result.microseconds_per_cell_iteration
+      << " us/cell/iteration on " << size << " ranks, CD " << result.forces.cd << ", CL "
+      << result.forces.cl << '\n';
   return result;
+}
+
+}  // namespace
+
+CaseResult run_distributed_case(const CaseSetup& s, MPI_Comm comm, std::ostream& log) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const auto start = std::chrono::steady_clock::now();
+  const Subdomain sub = read_partition(s, comm);
+  log << "mesh " << s.mesh.string() << ": " << sub.total_cells << " cells\n";
+  log_partition(sub, comm, rank, size, log);
+  log << "reading and partitioning: "
+      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+  MpiCoupling coupling(comm, sub);
+  ThreadPool pool(s.threads);
+  if (s.sweep_mach.empty() && s.sweep_alpha_deg.empty())
+    return solve_partition(s, sub, coupling, pool, log);
+  // A sweep: every point on the same partitions, the tables from rank 0.
+  const std::vector<SweepPoint> points = run_sweep(
+      s, log, [&](const CaseSetup& p) { return solve_partition(p, sub, coupling, pool, log); },
+      rank == 0);
+  if (rank == 0)
+    log << "wrote " << s.output << "_sweep.csv and " << s.output << "_coefficients.csv\n";
+  return points.back().result;
 }
 
 }  // namespace ff::cfd

@@ -19,7 +19,7 @@ LuSgs::LuSgs(const Mesh& mesh, const Gas& gas, int blocks, double omega, int cel
   // whole would be consistent too (a mirrored ghost), and it removes the period-2 cycle at the
   // base's edge next to a fin's trailing edge at alpha = 0 (ARL 227k cells: 3.6 orders instead
   // of 2.7, loads steady to 7.8e-6 instead of 1.8e-5), but it makes the coarse closed body of
-  // cfd_distributed_steady (3335 tets, alpha = 2 deg, limiter never frozen) diverge.
+  // cfd_distributed_case (3335 tets, alpha = 2 deg, limiter never frozen) diverge.
   const int ni = mesh.num_interior_faces();
   face_weight_.assign(static_cast<std::size_t>(mesh.num_faces()), 1.0);
   for (int f = ni; f < mesh.num_faces(); ++f) {

@@ -1,6 +1,9 @@
 #include <flexflight/cfd/solver.hpp>
 
+#include <flexflight/cfd/msh_reader.hpp>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -37,8 +40,9 @@ Solver::Solver(const Mesh& mesh, const Gas& gas, const BoundaryConditions& bc,
 }
 
 Solver::Solver(Mesh& mesh, const Gas& gas, const BoundaryConditions& bc,
-               const SpatialOptions& spatial, const SolverOptions& options, ThreadPool& pool)
-    : Solver(static_cast<const Mesh&>(mesh), gas, bc, spatial, options, pool) {
+               const SpatialOptions& spatial, const SolverOptions& options, ThreadPool& pool,
+               PartitionCoupling* coupling)
+    : Solver(static_cast<const Mesh&>(mesh), gas, bc, spatial, options, pool, coupling) {
   movable_ = &mesh;
 }
 
@@ -187,7 +191,10 @@ SteadyResult Solver::run_steady(const Monitor& monitor) {
     const double cfl = options_.cfl_start + ramp * (options_.cfl - options_.cfl_start);
     ++iteration_;
     const Vec5 rms = iterate(cfl, 0.0, 0.0, iteration_);
-    if (it == 1) first = rms.cwiseMax(tiny);
+    if (it == 1) {
+      if (steady_reference_.isZero()) steady_reference_ = rms.cwiseMax(tiny);
+      first = steady_reference_;
+    }
     const double relative = relative_residual(rms, first);
     IterationRecord rec{iteration_, 0, rms, relative, cfl, first_order_cells()};
     if (monitor) monitor(rec);
@@ -198,11 +205,9 @@ SteadyResult Solver::run_steady(const Monitor& monitor) {
                               " orders above its first value at iteration " +
                               std::to_string(iteration_) + ": the run diverged",
                           iteration_);
-    if (!spatial_.second_order()) {
-      if (start1 &&
-          ((options_.first_order_iterations > 0 && it >= options_.first_order_iterations) ||
-           (options_.first_order_drop > 0.0 &&
-            result.orders_dropped >= options_.first_order_drop))) {
+    if (start1 && !spatial_.second_order()) {  // the first-order start of a second-order run
+      if ((options_.first_order_iterations > 0 && it >= options_.first_order_iterations) ||
+          (options_.first_order_drop > 0.0 && result.orders_dropped >= options_.first_order_drop)) {
         spatial_.set_first_order(false);
         second_start = result.orders_dropped;
       }
@@ -244,31 +249,65 @@ void Solver::physical_source(double dt, double a) {
   });
 }
 
-int Solver::advance(double dt, const Monitor& monitor) {
+void Solver::move_mesh(double dt, bool bdf2) {
+  if (coupling_ == nullptr) {
+    ale_->advance(dt, bdf2, options_.grid_flux, spatial_.face_grid_speed(),
+                  spatial_.face_grid_velocity());
+    return;
+  }
+  std::string error;  // every partition stops, with the first partition's message
+  std::int64_t element = -1;
+  try {
+    ale_->advance(dt, bdf2, options_.grid_flux, spatial_.face_grid_speed(),
+                  spatial_.face_grid_velocity());
+  } catch (const MeshError& e) {
+    error = e.what();
+    element = e.element();
+  }
+  const std::string first = coupling_->first_message(error);
+  if (!first.empty()) throw MeshError(first, first == error ? element : -1);
+}
+
+int Solver::advance(double dt, const Monitor& monitor, const InnerStop& stop) {
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
   const bool bdf2 = step_ > 0 && std::abs(dt_previous_ - dt) <= 1e-12 * dt;
   unm1_ = un_;
   un_ = u_;
   const double a = bdf2 ? 1.5 : 1.0;
+  last_step_ = StepReport{};
+  const auto start = Clock::now();
   if (ale_) {
-    ale_->advance(dt, bdf2, options_.grid_flux, spatial_.face_grid_speed(),
-                  spatial_.face_grid_velocity());
+    move_mesh(dt, bdf2);
     spatial_.update_geometry();
   }
+  last_step_.geometry_seconds = since(start);
+  const auto inner = Clock::now();
   ++step_;
   Vec5 first = Vec5::Zero();
-  int used = 0;
   for (int k = 1; k <= options_.inner_iterations; ++k) {
     ++iteration_;
     const Vec5 rms = iterate(options_.cfl, dt, a, iteration_);
     if (k == 1) first = rms.cwiseMax(1e-300);
     const double relative = relative_residual(rms, first);
-    if (monitor) monitor({iteration_, step_, rms, relative, options_.cfl, first_order_cells()});
-    used = k;
-    if (relative <= std::pow(10.0, -options_.inner_drop)) break;
+    // (first_order_cells() sums over the partitions: only when someone looks.)
+    const IterationRecord record{
+        iteration_, step_, rms, relative, options_.cfl, monitor || stop ? first_order_cells() : 0};
+    if (monitor) monitor(record);
+    last_step_.iterations = k;
+    last_step_.orders_dropped = -std::log10(std::max(relative, 1e-300));
+    const bool dropped = relative <= std::pow(10.0, -options_.inner_drop);
+    if (dropped || (stop && stop(record))) {
+      last_step_.converged = true;
+      break;
+    }
   }
+  last_step_.iteration_seconds = since(inner);
   time_ += dt;
   dt_previous_ = dt;
-  return used;
+  return last_step_.iterations;
 }
 
 }  // namespace ff::cfd

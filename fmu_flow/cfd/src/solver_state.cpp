@@ -91,6 +91,7 @@ void Solver::save_state(std::vector<char>& bytes) const {
   out.put(step_);
   out.put(time_);
   out.put(dt_previous_);
+  out.put(steady_reference_);
   out.put(options_);
   spatial_.save_state(out);
   out.put(ale_ != nullptr);
@@ -130,6 +131,7 @@ void Solver::restore_state(const std::vector<char>& bytes) {
   step_ = in.get<int>();
   time_ = in.get<double>();
   dt_previous_ = in.get<double>();
+  steady_reference_ = in.get<Vec5>();
   options_ = in.get<SolverOptions>();
   spatial_.restore_state(in);
   if (in.get<bool>()) {

@@ -129,6 +129,7 @@ Subdomain extract_subdomain(const Mesh& whole, const std::vector<int>& part, int
     if (node[n] == 0) {
       node[n] = static_cast<int>(m.nodes.size());
       m.nodes.push_back(whole.nodes[n]);
+      s.global_node.push_back(static_cast<int>(n));
     }
 
   // Cells: copied geometry.

@@ -11,10 +11,11 @@ namespace {
 std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 }  // namespace
 
-SurfaceLoads::SurfaceLoads(const Mesh& mesh) {
+SurfaceLoads::SurfaceLoads(const Mesh& mesh, int owned_cells) {
   for (const Patch& p : mesh.patches) {
     if (p.type != BcType::SlipWall) continue;
-    for (int f = p.first_face; f < p.first_face + p.num_faces; ++f) wall_faces_.push_back(f);
+    for (int f = p.first_face; f < p.first_face + p.num_faces; ++f)
+      if (owned_cells < 0 || mesh.face_owner[sz(f)] < owned_cells) wall_faces_.push_back(f);
   }
   for (int f : wall_faces_)
     for (int k = mesh.face_node_start[sz(f)]; k < mesh.face_node_start[sz(f) + 1]; ++k)

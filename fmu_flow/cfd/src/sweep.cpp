@@ -64,6 +64,13 @@ ModelRow fit_model_row(double mach, const std::vector<SweepPoint>& points) {
 std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log) {
   const Mesh mesh = Mesh::read(setup.mesh.string(), mesh_options(setup));
   ThreadPool pool(setup.threads);
+  return run_sweep(
+      setup, log, [&](const CaseSetup& s) { return run_case(s, mesh, pool, log); }, true);
+}
+
+std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log,
+                                  const std::function<CaseResult(const CaseSetup&)>& run_point,
+                                  bool write_tables) {
   std::vector<double> machs =
       setup.sweep_mach.empty() ? std::vector<double>{setup.mach} : setup.sweep_mach;
   std::vector<double> alphas =
@@ -78,8 +85,9 @@ std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log) {
       tag << setup.output << "_M" << m << "_a" << a;
       s.output = tag.str();
       log << "sweep point Mach " << m << ", alpha " << a << " deg\n";
-      points.push_back({m, a, run_case(s, mesh, pool, log)});
+      points.push_back({m, a, run_point(s)});
     }
+  if (!write_tables) return points;
   std::ostringstream ref;
   const Vec3& mc = setup.reference.moment_center;
   ref << "reference: area S = " << setup.reference.area

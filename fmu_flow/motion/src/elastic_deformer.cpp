@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <stdexcept>
+#include <string>
 
 namespace ff::motion {
 
@@ -24,8 +25,12 @@ Mat3 cross_matrix(const Vec3& w) {
 }  // namespace
 
 ElasticDeformer::ElasticDeformer(const ff::cfd::Mesh& mesh, const BodyPlacement& placement,
-                                 const ff::modal::ModalData* modal, DeformerOptions options)
-    : mesh_(&mesh), placement_(placement), options_(options) {
+                                 const ff::modal::ModalData* modal, DeformerOptions options,
+                                 const std::vector<int>& targets)
+    : placement_(placement), options_(options) {
+  if (!targets.empty() && options_.check_validity)
+    throw std::invalid_argument(
+        "mesh motion: a deformer of target nodes leaves the validity check to the caller");
   const std::size_t n = mesh.nodes.size();
   // 0 interior, 1 fixed boundary, 2 wall; nodal areas from the boundary faces.
   std::vector<int> kind(n, 0);
@@ -54,12 +59,29 @@ ElasticDeformer::ElasticDeformer(const ff::cfd::Mesh& mesh, const BodyPlacement&
         hi = hi.cwiseMax(mesh.nodes[i]);
       }
     }
+  if (wall_nodes_.empty()) throw std::invalid_argument("mesh motion: the mesh has no wall patch");
+  // Output slots: every node in mesh order, or the targets in their order. The interior points
+  // are always all of the mesh's, so that the tree evaluation forms the same blocks of points
+  // and gives every target exactly what a deformation of the whole mesh gives it.
+  std::vector<int> slot(n, targets.empty() ? 0 : -1);
+  if (targets.empty())
+    for (std::size_t i = 0; i < n; ++i) slot[i] = static_cast<int>(i);
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const auto node = static_cast<std::size_t>(targets[k]);
+    if (targets[k] < 0 || node >= n)
+      throw std::invalid_argument("mesh motion: target node " + std::to_string(targets[k]) +
+                                  " of a mesh of " + std::to_string(n) + " nodes");
+    slot[node] = static_cast<int>(k);
+  }
+  for (std::size_t k = 0; k < (targets.empty() ? n : targets.size()); ++k)
+    reference_.push_back(mesh.nodes[targets.empty() ? k : at(targets[k])]);
+  for (int i : wall_nodes_) wall_slot_.push_back(slot[at(i)]);
   for (std::size_t i = 0; i < n; ++i)
     if (kind[i] == 0) {
-      interior_nodes_.push_back(static_cast<int>(i));
+      interior_slot_.push_back(slot[i]);
       interior_points_.push_back(mesh.nodes[i]);
+      if (!targets.empty()) wanted_.push_back(slot[i] >= 0 ? 1 : 0);
     }
-  if (wall_nodes_.empty()) throw std::invalid_argument("mesh motion: the mesh has no wall patch");
   idw_ = std::make_unique<IdwInterpolation>(std::move(sources), std::move(areas),
                                             options_.l_def_factor * (hi - lo).norm(), options_.idw);
   if (modal != nullptr) {
@@ -95,16 +117,18 @@ const DeformedMesh& ElasticDeformer::deform(const SurfaceMotion& wall) {
   idw_->set_alpha(result_.alpha);
   idw_->set_fields({disp, vel});
   std::vector<std::vector<Vec3>> out;
-  idw_->evaluate(interior_points_, out, direct_);
-  result_.nodes = mesh_->nodes;
-  result_.velocity.assign(mesh_->nodes.size(), Vec3::Zero());
+  idw_->evaluate(interior_points_, out, direct_, wanted_.empty() ? nullptr : &wanted_);
+  result_.nodes = reference_;
+  result_.velocity.assign(reference_.size(), Vec3::Zero());
   for (std::size_t i = 0; i < nw; ++i) {
-    result_.nodes[at(wall_nodes_[i])] += wall.displacement[i];
-    result_.velocity[at(wall_nodes_[i])] = wall.velocity[i];
+    if (wall_slot_[i] < 0) continue;
+    result_.nodes[at(wall_slot_[i])] += wall.displacement[i];
+    result_.velocity[at(wall_slot_[i])] = wall.velocity[i];
   }
-  for (std::size_t k = 0; k < interior_nodes_.size(); ++k) {
-    result_.nodes[at(interior_nodes_[k])] += out[0][k];
-    result_.velocity[at(interior_nodes_[k])] = out[1][k];
+  for (std::size_t k = 0; k < interior_slot_.size(); ++k) {
+    if (interior_slot_[k] < 0) continue;
+    result_.nodes[at(interior_slot_[k])] += out[0][k];
+    result_.velocity[at(interior_slot_[k])] = out[1][k];
   }
   if (validity_) validity_->require(result_.nodes);
   return result_;

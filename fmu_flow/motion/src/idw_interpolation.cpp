@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <utility>
 
@@ -260,10 +261,12 @@ void IdwInterpolation::store(const Eigen::Vector3d& r, std::size_t k, double den
 
 void IdwInterpolation::evaluate_direct(const std::vector<Eigen::Vector3d>& points,
                                        std::vector<std::vector<Eigen::Vector3d>>& out,
-                                       std::size_t first, std::size_t last) const {
+                                       std::size_t first, std::size_t last,
+                                       const std::vector<char>* wanted) const {
   std::vector<Vec12> num(static_cast<std::size_t>(num_fields_));
   const int n = static_cast<int>(sources_.size());
   for (std::size_t k = first; k < last; ++k) {
+    if (wanted != nullptr && (*wanted)[k] == 0) continue;
     for (auto& v : num) v.setZero();
     double den = 0.0;
     int exact = -1;
@@ -274,14 +277,20 @@ void IdwInterpolation::evaluate_direct(const std::vector<Eigen::Vector3d>& point
 
 void IdwInterpolation::evaluate_block(const std::vector<Eigen::Vector3d>& points,
                                       const SourceTree& blocks, int leaf,
-                                      std::vector<std::vector<Eigen::Vector3d>>& out) const {
+                                      std::vector<std::vector<Eigen::Vector3d>>& out,
+                                      const std::vector<char>* wanted) const {
   thread_local std::vector<int> far, near;
   thread_local std::vector<Vec12> num;
   num.resize(static_cast<std::size_t>(num_fields_));
   const SourceCluster& block = blocks.clusters()[at(leaf)];
+  auto skip = [&](int j) { return wanted != nullptr && (*wanted)[at(blocks.order()[at(j)])] == 0; };
+  int first = block.begin;
+  while (first < block.end && skip(first)) ++first;
+  if (first == block.end) return;  // no wanted point in the block
   interaction_lists(block.centroid, block.radius, far, near);
   const auto& cl = tree_.clusters();
-  for (int j = block.begin; j < block.end; ++j) {
+  for (int j = first; j < block.end; ++j) {
+    if (skip(j)) continue;
     const auto k = at(blocks.order()[at(j)]);
     const Eigen::Vector3d& r = points[k];
     for (auto& v : num) v.setZero();
@@ -296,7 +305,11 @@ void IdwInterpolation::evaluate_block(const std::vector<Eigen::Vector3d>& points
 }
 
 void IdwInterpolation::evaluate(const std::vector<Eigen::Vector3d>& points,
-                                std::vector<std::vector<Eigen::Vector3d>>& out, bool direct) const {
+                                std::vector<std::vector<Eigen::Vector3d>>& out, bool direct,
+                                const std::vector<char>* wanted) const {
+  if (wanted != nullptr && wanted->size() != points.size())
+    throw std::invalid_argument("IdwInterpolation::evaluate: " + std::to_string(wanted->size()) +
+                                " flags for " + std::to_string(points.size()) + " points");
   out.assign(static_cast<std::size_t>(num_fields_),
              std::vector<Eigen::Vector3d>(points.size(), Eigen::Vector3d::Zero()));
   const std::size_t n = points.size();
@@ -309,7 +322,7 @@ void IdwInterpolation::evaluate(const std::vector<Eigen::Vector3d>& points,
     for (std::size_t w = 0; w < workers; ++w)
       pool.emplace_back([&, w] {
         for (std::size_t b = w; b < num_blocks; b += workers)
-          evaluate_direct(points, out, b * block, std::min(n, (b + 1) * block));
+          evaluate_direct(points, out, b * block, std::min(n, (b + 1) * block), wanted);
       });
     for (auto& t : pool) t.join();
     return;
@@ -323,7 +336,7 @@ void IdwInterpolation::evaluate(const std::vector<Eigen::Vector3d>& points,
   for (std::size_t w = 0; w < workers; ++w)
     pool.emplace_back([&, w] {
       for (std::size_t i = w; i < leaves.size(); i += workers)
-        evaluate_block(points, blocks, leaves[i], out);
+        evaluate_block(points, blocks, leaves[i], out, wanted);
     });
   for (auto& t : pool) t.join();
 }

@@ -148,6 +148,15 @@ fmi2Status FmuInstance::do_step(double t, double h, bool no_set_state_prior) {
                "fmi2DoStep", true);
 }
 void FmuInstance::terminate() { check(api().fmi2Terminate(component_), "fmi2Terminate"); }
+
+void FmuInstance::enable_log_categories(const std::vector<std::string>& categories) {
+  if (categories.empty()) return;
+  std::vector<fmi2String> names;
+  names.reserve(categories.size());
+  for (const std::string& c : categories) names.push_back(c.c_str());
+  check(api().fmi2SetDebugLogging(component_, fmi2True, names.size(), names.data()),
+        "fmi2SetDebugLogging");
+}
 void FmuInstance::reset() { check(api().fmi2Reset(component_), "fmi2Reset"); }
 bool FmuInstance::terminated_status() {
   fmi2Boolean v = fmi2False;

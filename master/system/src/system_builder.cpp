@@ -184,6 +184,12 @@ CoupledSystem build_system(const ssp::SystemStructure& s, const BuildOptions& op
     try {
       sys.components.push_back(std::make_unique<Component>(sc.name, slot.first, options.sink,
                                                            options.fmu_debug_logging));
+      if (options.fmu_info_logging && !options.fmu_debug_logging) {
+        std::vector<std::string> categories;
+        for (const auto& c : slot.first->description().log_categories)
+          if (c.name != "logCalls") categories.push_back(c.name);
+        sys.components.back()->instance().enable_log_categories(categories);
+      }
     } catch (const std::runtime_error& e) {
       throw ImportError(head + e.what());
     }

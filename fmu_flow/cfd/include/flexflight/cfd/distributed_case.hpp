@@ -1,5 +1,5 @@
 #pragma once
-// A steady case on several MPI ranks (mpirun -np N flexflight-cfd case.cfg): every rank reads
+// A case on several MPI ranks (mpirun -np N flexflight-cfd case.cfg): every rank reads
 // the mesh file and builds the whole mesh, rank 0 partitions it (METIS), every rank keeps its
 // partition (subdomain.hpp) and solves it (block Jacobi LU-SGS across partitions); rank 0 writes
 // <output>_history.csv, every rank its pieces <output>_<rank>.vtu and <output>_surface_<rank>.vtp,
@@ -21,11 +21,12 @@
 
 namespace ff::cfd {
 
-/// Runs a steady case on the ranks of comm; log: rank 0's log (other ranks may pass a stream
-/// that discards). Forces in the result are the whole body's on every rank. Throws
-/// NonPhysicalStateError / DivergedError on every rank together (after writing the
-/// _lastgood / _diverged pieces), std::runtime_error for an unsteady case or a sweep (one
-/// process only, for now).
+/// Runs a case on the ranks of comm: steady, unsteady (time_step > 0: time_steps physical steps
+/// on the fixed mesh) or a sweep (sweep_mach / sweep_alpha: every point on the same partitions,
+/// rank 0 writes <output>_sweep.csv and <output>_coefficients.csv as run_sweep does; the result
+/// is the last point's). log: rank 0's log (other ranks may pass a stream that discards).
+/// Forces in the result are the whole body's on every rank. Throws NonPhysicalStateError /
+/// DivergedError on every rank together (after writing the _lastgood / _diverged pieces).
 CaseResult run_distributed_case(const CaseSetup& setup, MPI_Comm comm, std::ostream& log);
 
 }  // namespace ff::cfd

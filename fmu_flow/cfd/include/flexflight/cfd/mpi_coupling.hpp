@@ -11,6 +11,16 @@
 
 namespace ff::cfd {
 
+/// Collective: rank 0 partitions `whole` into one partition a rank (METIS, cell_partition.hpp)
+/// and broadcasts the partition numbers; every rank returns its partition (extract_subdomain).
+/// Every rank passes the same mesh (built from the same file the same way). Throws on every rank
+/// when the partitioning fails, with rank 0's message.
+[[nodiscard]] Subdomain distribute_mesh(const Mesh& whole, MPI_Comm comm);
+
+/// Collective: the message of the lowest rank whose `local` is not empty, on every rank (empty
+/// when no rank has one).
+[[nodiscard]] std::string first_message(MPI_Comm comm, const std::string& local);
+
 /// Works on a duplicate of the given communicator (its own message space), freed on
 /// destruction; rank r of it holds partition r.
 class MpiCoupling final : public PartitionCoupling {

@@ -84,6 +84,15 @@ struct IterationRecord {
   int first_order_cells = 0;  ///< cells reconstructed piecewise constant
 };
 
+/// What the last physical step (Solver::advance) did.
+struct StepReport {
+  int iterations = 0;            ///< sub-iterations
+  double orders_dropped = 0.0;   ///< residual drop over the step's sub-iterations
+  bool converged = false;        ///< inner_drop reached, or the caller's stop said so
+  double geometry_seconds = 0;   ///< moving the mesh: geometry, GCL swept volumes, operator update
+  double iteration_seconds = 0;  ///< the sub-iterations (with the monitor and stop calls)
+};
+
 struct SteadyResult {
   int iterations = 0;
   double orders_dropped = 0.0;
@@ -96,6 +105,10 @@ struct SteadyResult {
 class Solver {
  public:
   using Monitor = std::function<void(const IterationRecord&)>;
+  /// Asked after every sub-iteration of a physical step whether the step has converged by the
+  /// caller's measure (e.g. its loads); with a coupling it must answer the same on every
+  /// partition.
+  using InnerStop = std::function<bool(const IterationRecord&)>;
 
   /// With a coupling, the mesh is one partition of a distributed mesh (partition_coupling.hpp):
   /// the solver updates its own cells (LU-SGS within them: block Jacobi across partitions, the
@@ -106,9 +119,10 @@ class Solver {
          const SpatialOptions& spatial, const SolverOptions& options, ThreadPool& pool,
          PartitionCoupling* coupling = nullptr);
   /// A solver whose mesh may move (set_node_positions); the same as the fixed-mesh solver until
-  /// node positions are given.
+  /// node positions are given. With a coupling, every partition moves its own mesh (own and halo
+  /// cells) to the same whole-mesh motion, and an inverted cell on any partition stops all.
   Solver(Mesh& mesh, const Gas& gas, const BoundaryConditions& bc, const SpatialOptions& spatial,
-         const SolverOptions& options, ThreadPool& pool);
+         const SolverOptions& options, ThreadPool& pool, PartitionCoupling* coupling = nullptr);
 
   void initialise(const Vec5& primitive);
   void initialise(const std::function<Vec5(const Vec3&)>& primitive_at);
@@ -120,11 +134,17 @@ class Solver {
   /// Primitive state of the current solution.
   [[nodiscard]] StateField primitive() const;
 
-  /// Steady state by local time stepping; throws NonPhysicalStateError or DivergedError.
+  /// Steady state by local time stepping; throws NonPhysicalStateError or DivergedError. The
+  /// residual drop is measured against the first residual of the solver's first steady run, so
+  /// that a run from an earlier solution (the same body at a nearby state) stops when it is as
+  /// converged as a run from the free stream, not residual_drop orders below where it started.
   SteadyResult run_steady(const Monitor& monitor = {});
   /// One physical step dt of BDF2 dual time stepping (BDF1 on the first step); returns the
-  /// inner iterations used.
-  int advance(double dt, const Monitor& monitor = {});
+  /// inner iterations used. The sub-iterations end after inner_iterations, when the residual
+  /// fell inner_drop orders, or when `stop` (may be empty) returns true.
+  int advance(double dt, const Monitor& monitor = {}, const InnerStop& stop = {});
+  /// The last physical step's iterations, convergence and wall times.
+  [[nodiscard]] const StepReport& last_step() const { return last_step_; }
   [[nodiscard]] double time() const { return time_; }
 
   /// Moving mesh (ALE, needs the Mesh& constructor): node positions (mesh.nodes order) at the
@@ -132,7 +152,8 @@ class Solver {
   /// the positions; they only set the tangential grid velocity of the faces, the normal one
   /// comes from the swept volumes). The next advance(dt) moves the mesh, recomputes its geometry
   /// and solves the ALE equations on it; a step without new positions keeps the mesh where it
-  /// is. Throws std::logic_error for a solver on a const mesh, MeshError for an inverted cell.
+  /// is. Throws std::logic_error for a solver on a const mesh; advance throws MeshError for an
+  /// inverted cell (on every partition, with the first partition's message).
   void set_node_positions(std::vector<Vec3> nodes, std::vector<Vec3> velocities = {});
   /// True once node positions were given.
   [[nodiscard]] bool moving() const { return ale_ != nullptr; }
@@ -152,6 +173,8 @@ class Solver {
   /// Cells held at first order (all partitions).
   [[nodiscard]] int first_order_cells() const;
   void physical_source(double dt, double a);
+  /// The ALE step of the mesh (MeshError on every partition when one has an inverted cell).
+  void move_mesh(double dt, bool bdf2);
 
   const Mesh& mesh_;
   Mesh* movable_ = nullptr;  ///< the same mesh, when constructed non-const
@@ -171,6 +194,8 @@ class Solver {
   int step_ = 0;
   double time_ = 0.0;
   double dt_previous_ = 0.0;
+  StepReport last_step_;
+  Vec5 steady_reference_ = Vec5::Zero();  ///< first residual of the first steady run
 };
 
 }  // namespace ff::cfd

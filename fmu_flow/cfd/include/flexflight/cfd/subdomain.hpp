@@ -35,6 +35,7 @@ struct Subdomain {
   /// face orientations are copied from the whole mesh. Faces between a halo cell and a cell
   /// beyond the halo are left out: the halo's own residual is never used.
   Mesh mesh;
+  std::vector<int> global_node;  ///< per node of mesh, its node in the whole mesh (ascending)
   int owned = 0;
   long long total_cells = 0;  ///< cells of the whole mesh
   std::vector<HaloNeighbour> neighbours;

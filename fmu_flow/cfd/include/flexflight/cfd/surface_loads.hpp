@@ -29,8 +29,10 @@ struct SurfaceLoadResult {
 
 class SurfaceLoads {
  public:
-  /// Collects the faces of every slip-wall patch (in patch order).
-  explicit SurfaceLoads(const Mesh& mesh);
+  /// Collects the faces of every slip-wall patch (in patch order); on a partition's mesh
+  /// (subdomain.hpp) only those of its own cells [0, owned_cells) (< 0: every cell), so that the
+  /// partitions' loads add up to the whole body's.
+  explicit SurfaceLoads(const Mesh& mesh, int owned_cells = -1);
 
   /// Indices (mesh faces) of the wall faces, the order of the per-face arrays below.
   [[nodiscard]] const std::vector<int>& wall_faces() const { return wall_faces_; }

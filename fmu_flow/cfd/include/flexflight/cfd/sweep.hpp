@@ -10,6 +10,7 @@
 //   CX = CX0 + CX2 sin^2(alpha),  CN = CN0 + CNa sin(alpha),  Cm = Cm0 + Cma sin(alpha).
 // The moment reference length of Cm is ref_length (the model's d), about moment_center. A steady
 // sweep gives no rate derivatives: Cmq, Clp, Cld, CNpa, Cmpa and xcp are written as 0.
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -36,6 +37,12 @@ struct ModelRow {
 
 /// Runs every (sweep_mach x sweep_alpha) point on one mesh, each from free stream.
 std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log);
+/// The same with each point's case (setup with its Mach number, angle and output name
+/// <output>_M<mach>_a<alpha>) run by run_point, e.g. on a partitioned mesh; the tables are
+/// written only when write_tables (one rank of a distributed run).
+std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log,
+                                  const std::function<CaseResult(const CaseSetup&)>& run_point,
+                                  bool write_tables);
 
 /// Writes <output>_sweep.csv and, when every Mach number has two angles or more,
 /// <output>_coefficients.csv (returns false when it did not), with `comments` as '#' lines.

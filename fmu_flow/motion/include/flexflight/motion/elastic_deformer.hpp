@@ -32,9 +32,15 @@ struct DeformedMesh {
 
 class ElasticDeformer {
  public:
-  /// `modal` (may be null) gives the wall motion for deform_modal.
+  /// `modal` (may be null) gives the wall motion for deform_modal. `targets`: the mesh nodes
+  /// whose deformed positions and velocities deform() returns, in that order (empty: every node,
+  /// in mesh order); the wall and the interpolation stay the whole mesh's. A partition of a
+  /// distributed mesh gives its nodes' whole-mesh numbers (Subdomain::global_node) and checks its
+  /// cells itself: with targets, options.check_validity must be false, and the deformer keeps no
+  /// reference to the mesh.
   ElasticDeformer(const ff::cfd::Mesh& mesh, const BodyPlacement& placement,
-                  const ff::modal::ModalData* modal, DeformerOptions options = {});
+                  const ff::modal::ModalData* modal, DeformerOptions options = {},
+                  const std::vector<int>& targets = {});
 
   /// Wall nodes (mesh node indices) in the order of the wall motion arrays.
   [[nodiscard]] const std::vector<int>& wall_nodes() const { return wall_nodes_; }
@@ -49,11 +55,14 @@ class ElasticDeformer {
   void set_direct(bool direct) { direct_ = direct; }
 
  private:
-  const ff::cfd::Mesh* mesh_;
   BodyPlacement placement_;
   DeformerOptions options_;
-  std::vector<int> wall_nodes_, fixed_nodes_, interior_nodes_;
-  std::vector<Vec3> interior_points_;
+  std::vector<int> wall_nodes_, fixed_nodes_;
+  std::vector<Vec3> reference_;  ///< reference positions of the output nodes
+  /// Output slots of the wall nodes (-1: not an output) and of the interior points.
+  std::vector<int> wall_slot_, interior_slot_;
+  std::vector<Vec3> interior_points_;  ///< every interior node of the mesh
+  std::vector<char> wanted_;           ///< with targets: the interior points that are targets
   std::unique_ptr<IdwInterpolation> idw_;
   std::unique_ptr<ModalSurface> modal_;
   std::unique_ptr<MeshValidity> validity_;

@@ -56,9 +56,12 @@ class IdwInterpolation {
   void set_fields(const std::vector<AffineField>& fields);
 
   /// Evaluates every loaded field at the points; out[f][k] is field f at point k.
-  /// `direct` forces the exact sum whatever theta is.
+  /// `direct` forces the exact sum whatever theta is. `wanted` (one flag a point; null: all):
+  /// only the flagged points are evaluated (the others are left zero), each exactly as in an
+  /// evaluation of all points (the blocks are formed from all points).
   void evaluate(const std::vector<Eigen::Vector3d>& points,
-                std::vector<std::vector<Eigen::Vector3d>>& out, bool direct = false) const;
+                std::vector<std::vector<Eigen::Vector3d>>& out, bool direct = false,
+                const std::vector<char>* wanted = nullptr) const;
 
   /// Weight of a source area A at distance d (for tests): A [(L/d)^a + (alpha L/d)^b].
   [[nodiscard]] double weight(double area, double d) const;
@@ -68,10 +71,11 @@ class IdwInterpolation {
   /// Direct sum for points [first, last).
   void evaluate_direct(const std::vector<Eigen::Vector3d>& points,
                        std::vector<std::vector<Eigen::Vector3d>>& out, std::size_t first,
-                       std::size_t last) const;
+                       std::size_t last, const std::vector<char>* wanted) const;
   /// Tree sum for the points of one leaf of `blocks` (a k-d tree of the points).
   void evaluate_block(const std::vector<Eigen::Vector3d>& points, const SourceTree& blocks,
-                      int leaf, std::vector<std::vector<Eigen::Vector3d>>& out) const;
+                      int leaf, std::vector<std::vector<Eigen::Vector3d>>& out,
+                      const std::vector<char>* wanted) const;
   /// Interaction lists of one block of points (a leaf of a k-d tree of the points): clusters
   /// within the opening angle from every point of the block, and the leaves left over.
   void interaction_lists(const Eigen::Vector3d& centre, double radius, std::vector<int>& far,

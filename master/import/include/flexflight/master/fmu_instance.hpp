@@ -59,6 +59,8 @@ class FmuInstance {
   fmi2Status do_step(double t, double h, bool no_set_state_prior = false);
   void terminate();
   void reset();
+  // fmi2SetDebugLogging(true) for these categories only (each must be one the FMU declares).
+  void enable_log_categories(const std::vector<std::string>& categories);
   // After fmi2Discard from fmi2DoStep (FMI 2.0 CS): whether the FMU wants the
   // simulation to end (fmi2GetBooleanStatus(fmi2Terminated)), and the time it
   // reached (fmi2GetRealStatus(fmi2LastSuccessfulTime)).

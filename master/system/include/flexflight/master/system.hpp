@@ -94,6 +94,9 @@ class Component {
 struct BuildOptions {
   LogSink sink = stderr_log_sink(fmi2Warning);
   bool fmu_debug_logging = false;
+  // Without debug logging: every log category the FMU declares but logCalls switched on
+  // (fmi2SetDebugLogging), so that its info messages reach the sink, not its call trace.
+  bool fmu_info_logging = false;
   // "instance.variable=value", applied after the system's parameter bindings.
   std::vector<std::string> settings;
   // Warnings while building (unmatched parameters, ...), appended.
