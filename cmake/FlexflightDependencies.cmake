@@ -44,7 +44,15 @@ if(TARGET SUNDIALS::cvode_static AND TARGET SUNDIALS::nvecserial_static)
 else()
   target_link_libraries(ff_sundials_cvode INTERFACE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 endif()
-
+# The CFD's Newton–Krylov step: SPGMR on serial vectors.
+add_library(ff_sundials_krylov INTERFACE)
+if(TARGET SUNDIALS::sunlinsolspgmr_static AND TARGET SUNDIALS::nvecserial_static)
+  target_link_libraries(ff_sundials_krylov INTERFACE SUNDIALS::sunlinsolspgmr_static
+                                                     SUNDIALS::nvecserial_static)
+else()
+  target_link_libraries(ff_sundials_krylov INTERFACE SUNDIALS::sunlinsolspgmr_shared
+                                                     SUNDIALS::nvecserial_shared)
+endif()
 
 find_package(CLI11 CONFIG QUIET)
 if(NOT TARGET CLI11::CLI11)

@@ -16,6 +16,8 @@ add_library(ff_cfd
   src/spatial_operator.cpp
   src/lusgs.cpp
   src/solver.cpp
+  src/solver_newton_krylov.cpp
+  src/krylov_solver.cpp
   src/forces.cpp
   src/vtk_writer.cpp
   src/config.cpp
@@ -27,7 +29,7 @@ add_library(ff_cfd
   src/surface_loads.cpp
   src/solver_state.cpp)
 target_include_directories(ff_cfd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ff_cfd PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(ff_cfd PUBLIC Eigen3::Eigen Threads::Threads PRIVATE ff_sundials_krylov)
 target_compile_features(ff_cfd PUBLIC cxx_std_20)
 ff_target_warnings(ff_cfd)
 

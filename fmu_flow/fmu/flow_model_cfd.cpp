@@ -39,6 +39,11 @@ void FlowModel::register_cfd_parameters() {
       .parameter()
       .min(0.0);
   t.integer("cfd_order", cfd_settings_.order, "spatial order, 1 or 2").parameter().min(1).max(2);
+  t.integer("cfd_krylov_vectors", cfd_settings_.krylov_vectors,
+            "Newton-Krylov sub-iterations with this many GMRES vectors, LU-SGS-preconditioned "
+            "(0: LU-SGS sweeps alone; cfd_ranks = 1 only)")
+      .parameter()
+      .min(0);
   t.integer("cfd_steady_iterations", cfd_settings_.steady_iterations,
             "iterations of the initial steady solution, at most (0: start from the free stream)")
       .parameter()
@@ -174,6 +179,7 @@ std::vector<double> FlowModel::cfd_signature() const {
                         cfd_settings_.inner_drop,
                         cfd_settings_.inner_load_tolerance,
                         static_cast<double>(cfd_settings_.order),
+                        static_cast<double>(cfd_settings_.krylov_vectors),
                         static_cast<double>(cfd_settings_.steady_iterations),
                         cfd_settings_.steady_drop,
                         static_cast<double>(cfd_settings_.threads),

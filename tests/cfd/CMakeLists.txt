@@ -5,6 +5,8 @@ ff_add_gtest(cfd_order SOURCES test_order.cpp LIBRARIES ff_cfd LABELS validation
 ff_add_gtest(cfd_mesh SOURCES test_mesh.cpp LIBRARIES ff_cfd LABELS unit TIMEOUT 60)
 ff_add_gtest(cfd_numerics SOURCES test_numerics.cpp LIBRARIES ff_cfd LABELS unit TIMEOUT 60)
 ff_add_gtest(cfd_solver SOURCES test_solver.cpp LIBRARIES ff_cfd LABELS unit TIMEOUT 60)
+ff_add_gtest(cfd_newton_krylov SOURCES test_newton_krylov.cpp LIBRARIES ff_cfd LABELS validation
+  TIMEOUT 120)
 ff_add_gtest(cfd_thread_pool SOURCES test_thread_pool.cpp LIBRARIES ff_cfd LABELS unit TIMEOUT 60)
 ff_add_gtest(cfd_command SOURCES test_command.cpp LIBRARIES ff_cfd LABELS unit TIMEOUT 60
   ENVIRONMENT FF_CFD_EXE=$<TARGET_FILE:flexflight-cfd>)

@@ -72,6 +72,15 @@ CaseSetup read_case_setup(const Config& c) {
   s.solver.first_order_iterations = c.integer("first_order_iterations", 0);
   s.solver.first_order_drop = c.number("first_order_drop", s.solver.first_order_drop);
   s.solver.steady_hold_permanent = one_of_two(c, "steady_hold", "permanent", "renewed");
+  s.solver.krylov_vectors = c.integer("krylov_vectors", s.solver.krylov_vectors);
+  s.solver.krylov_tolerance = c.number("krylov_tolerance", s.solver.krylov_tolerance);
+  s.solver.krylov_start_drop = c.number("krylov_start_drop", s.solver.krylov_start_drop);
+  s.solver.krylov_cfl = c.number("krylov_cfl", s.solver.krylov_cfl);
+  if (!(s.solver.krylov_cfl > 0.0)) throw std::runtime_error("config: krylov_cfl must be > 0");
+  if (s.solver.krylov_vectors < 0)
+    throw std::runtime_error("config: krylov_vectors must be 0 (LU-SGS alone) or positive");
+  if (!(s.solver.krylov_tolerance > 0.0 && s.solver.krylov_tolerance < 1.0))
+    throw std::runtime_error("config: krylov_tolerance must lie between 0 and 1 (exclusive)");
   s.solver.inner_iterations = c.integer("inner_iterations", s.solver.inner_iterations);
   s.solver.inner_drop = c.number("inner_drop", s.solver.inner_drop);
   s.threads = c.integer("threads", 2);

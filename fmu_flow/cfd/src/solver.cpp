@@ -35,6 +35,14 @@ Solver::Solver(const Mesh& mesh, const Gas& gas, const BoundaryConditions& bc,
       spatial_(mesh, gas, bc, spatial, pool),
       lusgs_(mesh, gas, options.blocks, options.omega, owned_) {
   spatial_.set_coupling(coupling);
+  if (options.krylov_vectors > 0) {
+    if (coupling != nullptr)
+      throw std::invalid_argument(
+          "krylov_vectors: the Newton–Krylov iteration runs on one partition only; set it to 0 "
+          "for a distributed solver");
+    krylov_ = std::make_unique<KrylovSolver>(mesh.num_cells(), options.krylov_vectors);
+    spatial_.keep_lagged_gradients(true);
+  }
   diag_.resize(static_cast<std::size_t>(mesh.num_cells()));
   cfl_factor_.assign(static_cast<std::size_t>(mesh.num_cells()), 1.0);
 }
@@ -101,7 +109,7 @@ void Solver::check_update(const std::vector<int>& bad, const Vec5& rms, int iter
 Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration) {
   const int nc = owned_;  // a partition updates its own cells only
   spatial_.evaluate(u_, r_);
-  if (physical_dt > 0.0) physical_source(physical_dt, bdf_a);
+  if (physical_dt > 0.0) physical_source(u_, r_, physical_dt, bdf_a);
   const auto& lsum = spatial_.cell_spectral_radius();
   Vec5 sum = Vec5::Zero();
   std::vector<Vec5> partial(static_cast<std::size_t>(ThreadPool::chunks(nc)), Vec5::Zero());
@@ -119,8 +127,11 @@ Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration
   for (const Vec5& s : partial) sum += s;
   if (coupling_ != nullptr) coupling_->sum(std::span<double>(sum.data(), 5));
   const Vec5 rms = (sum / total_cells_).cwiseSqrt();
-  lusgs_.solve(u_, r_, diag_, spatial_.face_spectral_radius(), spatial_.face_grid_speed(), du_,
-               pool_);
+  if (krylov_ && newton_)
+    newton_krylov_step(cfl, physical_dt, bdf_a);
+  else
+    lusgs_.solve(u_, r_, diag_, spatial_.face_spectral_radius(), spatial_.face_grid_speed(), du_,
+                 pool_);
   // Check every updated state before committing any of them.
   std::vector<int> bad(static_cast<std::size_t>(ThreadPool::chunks(nc)),
                        std::numeric_limits<int>::max());
@@ -183,12 +194,21 @@ SteadyResult Solver::run_steady(const Monitor& monitor) {
                       (options_.first_order_iterations > 0 || options_.first_order_drop > 0.0);
   spatial_.set_first_order(start1);
   double second_start = 0.0;  // orders dropped when second order began
+  krylov_iterations_ = 0;
+  newton_ = false;
+  double newton_cfl = 0.0, newton_relative = 1.0, last_relative = 1.0;
   for (int it = 1; it <= options_.max_iterations; ++it) {
     const double ramp =
         options_.cfl_ramp_iterations > 0
             ? std::min(1.0, (it - 1) / static_cast<double>(options_.cfl_ramp_iterations))
             : 1.0;
-    const double cfl = options_.cfl_start + ramp * (options_.cfl - options_.cfl_start);
+    double cfl = options_.cfl_start + ramp * (options_.cfl - options_.cfl_start);
+    // Newton–Krylov: switched evolution relaxation, the CFL growing as the residual falls
+    // from where the Newton iteration began, up to krylov_cfl.
+    if (newton_)
+      cfl = std::clamp(newton_cfl * newton_relative / std::max(last_relative, tiny),
+                       std::min(options_.cfl_start, newton_cfl),
+                       std::max(newton_cfl, options_.krylov_cfl));
     ++iteration_;
     const Vec5 rms = iterate(cfl, 0.0, 0.0, iteration_);
     if (it == 1) {
@@ -196,9 +216,11 @@ SteadyResult Solver::run_steady(const Monitor& monitor) {
       first = steady_reference_;
     }
     const double relative = relative_residual(rms, first);
+    last_relative = relative;
     IterationRecord rec{iteration_, 0, rms, relative, cfl, first_order_cells()};
     if (monitor) monitor(rec);
     result.iterations = it;
+    result.krylov_iterations = krylov_iterations_;
     result.orders_dropped = -std::log10(std::max(relative, tiny));
     if (options_.divergence_rise > 0.0 && -result.orders_dropped > options_.divergence_rise)
       throw DivergedError("the residual rose " + std::to_string(-result.orders_dropped) +
@@ -213,6 +235,12 @@ SteadyResult Solver::run_steady(const Monitor& monitor) {
       }
       continue;  // the steady stop and the limiter freeze count at second order only
     }
+    if (krylov_ && !newton_ && result.orders_dropped - second_start >= options_.krylov_start_drop) {
+      newton_ = true;
+      newton_cfl = cfl;
+      newton_relative = relative;
+      spatial_.freeze_limiter(true);
+    }
     if (options_.limiter_freeze_drop > 0.0 &&
         result.orders_dropped - second_start >= options_.limiter_freeze_drop)
       spatial_.freeze_limiter(true);
@@ -224,7 +252,7 @@ SteadyResult Solver::run_steady(const Monitor& monitor) {
   return result;
 }
 
-void Solver::physical_source(double dt, double a) {
+void Solver::physical_source(const StateField& u, StateField& r, double dt, double a) const {
   // BDF: R* = R + V (a U - b U^n + c U^(n-1)) / dt, with (a, b, c) = (1.5, 2, 0.5) or (1, 1, 0).
   const double b = a > 1.0 ? 2.0 : 1.0;
   const double c2 = a > 1.0 ? 0.5 : 0.0;
@@ -233,18 +261,18 @@ void Solver::physical_source(double dt, double a) {
     const std::vector<double>& vnm1 = ale_->volume_nm1();
     pool_.parallel_for(mesh_.num_cells(), [&](int lo, int hi, int) {
       for (int c = lo; c < hi; ++c) {
-        Vec5 s = a * mesh_.volume[c] * u_[c] - b * vn[c] * un_[c];
+        Vec5 s = a * mesh_.volume[c] * u[c] - b * vn[c] * un_[c];
         if (c2 != 0.0) s += c2 * vnm1[c] * unm1_[c];
-        r_[c] += s / dt;
+        r[c] += s / dt;
       }
     });
     return;
   }
   pool_.parallel_for(mesh_.num_cells(), [&](int lo, int hi, int) {
     for (int c = lo; c < hi; ++c) {
-      Vec5 s = a * u_[c] - b * un_[c];
+      Vec5 s = a * u[c] - b * un_[c];
       if (c2 != 0.0) s += c2 * unm1_[c];
-      r_[c] += mesh_.volume[c] / dt * s;
+      r[c] += mesh_.volume[c] / dt * s;
     }
   });
 }
@@ -286,17 +314,28 @@ int Solver::advance(double dt, const Monitor& monitor, const InnerStop& stop) {
   last_step_.geometry_seconds = since(start);
   const auto inner = Clock::now();
   ++step_;
+  krylov_iterations_ = 0;
+  // Newton–Krylov: the step's limiter values are those of its first sub-iteration, so that the
+  // residual the Newton iteration converges is differentiable (a limiter recomputed at every
+  // sub-iteration switches between stencils and stalls it).
+  const bool freeze_in_step = krylov_ && spatial_.second_order() && !spatial_.limiter_frozen();
+  newton_ = krylov_ != nullptr;
   Vec5 first = Vec5::Zero();
   for (int k = 1; k <= options_.inner_iterations; ++k) {
     ++iteration_;
-    const Vec5 rms = iterate(options_.cfl, dt, a, iteration_);
-    if (k == 1) first = rms.cwiseMax(1e-300);
+    const double cfl = newton_ ? options_.krylov_cfl : options_.cfl;
+    const Vec5 rms = iterate(cfl, dt, a, iteration_);
+    if (k == 1) {
+      first = rms.cwiseMax(1e-300);
+      if (freeze_in_step) spatial_.freeze_limiter(true, false);
+    }
     const double relative = relative_residual(rms, first);
     // (first_order_cells() sums over the partitions: only when someone looks.)
-    const IterationRecord record{
-        iteration_, step_, rms, relative, options_.cfl, monitor || stop ? first_order_cells() : 0};
+    const IterationRecord record{iteration_, step_, rms,
+                                 relative,   cfl,   monitor || stop ? first_order_cells() : 0};
     if (monitor) monitor(record);
     last_step_.iterations = k;
+    last_step_.krylov_iterations = krylov_iterations_;
     last_step_.orders_dropped = -std::log10(std::max(relative, 1e-300));
     const bool dropped = relative <= std::pow(10.0, -options_.inner_drop);
     if (dropped || (stop && stop(record))) {
@@ -304,6 +343,7 @@ int Solver::advance(double dt, const Monitor& monitor, const InnerStop& stop) {
       break;
     }
   }
+  if (freeze_in_step) spatial_.freeze_limiter(false);
   last_step_.iteration_seconds = since(inner);
   time_ += dt;
   dt_previous_ = dt;

@@ -60,9 +60,33 @@ void SpatialOperator::hold_first_order(int cell, int until) {
   h = std::max(h, until);
 }
 
-void SpatialOperator::freeze_limiter(bool freeze) {
+void SpatialOperator::linearised_residual(const StateField& u, StateField& residual) {
+  // The wall states read the lagged gradients: those the last evaluate() read.
+  saved_grad_.swap(grad_);
+  if (keep_lagged_) grad_ = lagged_grad_;
+  saved_w_ = w_;
+  saved_lambda_ = lambda_;
+  saved_lambda_sum_ = lambda_sum_;
+  saved_pb_ = pb_;
+  const bool frozen = frozen_;
+  const int evaluations = evaluations_;
+  frozen_ = !phi_.empty();         // the limiter values of the last evaluation
+  evaluations_ = evaluations - 1;  // the same first-order holds (evaluate counts itself)
+  linearising_ = true;
+  evaluate(u, residual);
+  linearising_ = false;
+  frozen_ = frozen;
+  evaluations_ = evaluations;
+  grad_.swap(saved_grad_);
+  w_.swap(saved_w_);
+  lambda_.swap(saved_lambda_);
+  lambda_sum_.swap(saved_lambda_sum_);
+  pb_.swap(saved_pb_);
+}
+
+void SpatialOperator::freeze_limiter(bool freeze, bool holds_for_good) {
   frozen_ = freeze && !phi_.empty();
-  if (frozen_)
+  if (frozen_ && holds_for_good)
     for (int& h : hold_until_)
       if (h >= evaluations_) h = std::numeric_limits<int>::max();
 }
@@ -147,6 +171,14 @@ void SpatialOperator::evaluate(const StateField& u, StateField& residual) {
     // the two symmetry planes of a thin slab, leaves an undamped mode).
     wb_.resize(static_cast<std::size_t>(nb));
     const bool lagged = grad_.size() == w_.size();
+    // The wall states are reconstructed with the last evaluation's gradients and limiter values;
+    // a linearised residual takes those the evaluation it linearises about read.
+    if (keep_lagged_ && !linearising_) {
+      lagged_grad_ = grad_;
+      lagged_phi_ = phi_;
+    }
+    const bool lagged_phi = keep_lagged_ && linearising_;
+    if (lagged_phi) phi_.swap(lagged_phi_);
     pool_.parallel_for(nb, [&](int b, int e, int) {
       for (int k = b; k < e; ++k) {
         const int f = ni + k;
@@ -157,6 +189,7 @@ void SpatialOperator::evaluate(const StateField& u, StateField& residual) {
         wb_[k] = bc_.face_state(k, wi, vgn_[f]);
       }
     });
+    if (lagged_phi) phi_.swap(lagged_phi_);
     gradient_->compute(w_, wb_, grad_, pool_);
     if (limiter_ && !frozen_) {
       const bool nodes = options_.limiter_node_bounds;

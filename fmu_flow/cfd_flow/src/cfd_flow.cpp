@@ -47,12 +47,14 @@ cfd::SolverOptions solver_options(const CfdSettings& s) {
   if (s.inner_iterations < 1) throw std::invalid_argument("cfd_inner_iterations must be >= 1");
   if (!(s.inner_load_tolerance >= 0))
     throw std::invalid_argument("cfd_inner_load_tolerance must be >= 0");
+  if (s.krylov_vectors < 0) throw std::invalid_argument("cfd_krylov_vectors must be >= 0");
   if (s.steady_iterations < 0) throw std::invalid_argument("cfd_steady_iterations must be >= 0");
   cfd::SolverOptions o;
   o.cfl = s.cfl;
   o.cfl_start = std::min(5.0, s.cfl);
   o.inner_iterations = s.inner_iterations;
   o.inner_drop = s.inner_drop;
+  o.krylov_vectors = s.krylov_vectors;
   o.max_iterations = s.steady_iterations;
   o.residual_drop = s.steady_drop;
   return o;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <flexflight/cfd/ale.hpp>
+#include <flexflight/cfd/krylov_solver.hpp>
 #include <flexflight/cfd/lusgs.hpp>
 #include <flexflight/cfd/spatial_operator.hpp>
 
@@ -41,6 +42,22 @@ struct SolverOptions {
   /// (0 and 0: no first-order start).
   int first_order_iterations = 0;
   double first_order_drop = 0.0;
+  /// Newton–Krylov: each pseudo-time iteration solves (V/dtau + dR*/dU) dU = -R* by matrix-free
+  /// GMRES with this many Krylov vectors (finite-difference Jacobian-vector products of the
+  /// residual with the limiter values held, right-preconditioned by the LU-SGS sweep); 0: the
+  /// LU-SGS sweep alone. One partition only (a distributed solver refuses it).
+  int krylov_vectors = 0;
+  double krylov_tolerance = 0.1;  ///< GMRES's relative residual reduction per Newton step
+  /// Steady runs: LU-SGS until the residual fell this many orders (at second order), then
+  /// Newton–Krylov with the limiter frozen. From the free stream a Newton step is too bold: the
+  /// update limit scales it in many cells, which then stay first order for good. Dual time
+  /// steps start from the last step's solution and use Newton–Krylov from their first
+  /// sub-iteration, with the limiter values of that sub-iteration.
+  double krylov_start_drop = 2.0;
+  /// Largest pseudo-time CFL of the Newton–Krylov iterations: dual time uses it from the first
+  /// sub-iteration; steady runs grow the CFL from where Newton–Krylov began in proportion to
+  /// the residual's fall (switched evolution relaxation) up to it.
+  double krylov_cfl = 200.0;
   // Unsteady dual time stepping
   int inner_iterations = 40;
   double inner_drop = 3.0;  ///< orders per physical step
@@ -87,6 +104,7 @@ struct IterationRecord {
 /// What the last physical step (Solver::advance) did.
 struct StepReport {
   int iterations = 0;            ///< sub-iterations
+  int krylov_iterations = 0;     ///< GMRES iterations over the sub-iterations (Newton–Krylov)
   double orders_dropped = 0.0;   ///< residual drop over the step's sub-iterations
   bool converged = false;        ///< inner_drop reached, or the caller's stop said so
   double geometry_seconds = 0;   ///< moving the mesh: geometry, GCL swept volumes, operator update
@@ -95,6 +113,7 @@ struct StepReport {
 
 struct SteadyResult {
   int iterations = 0;
+  int krylov_iterations = 0;  ///< GMRES iterations in all (Newton–Krylov)
   double orders_dropped = 0.0;
   bool converged = false;
 };
@@ -172,7 +191,10 @@ class Solver {
   void check_update(const std::vector<int>& bad, const Vec5& rms, int iteration);
   /// Cells held at first order (all partitions).
   [[nodiscard]] int first_order_cells() const;
-  void physical_source(double dt, double a);
+  /// Adds the BDF term V (a u - b U^n + c U^(n-1)) / dt of the field u to r.
+  void physical_source(const StateField& u, StateField& r, double dt, double a) const;
+  /// The Newton–Krylov increment du_ for the right-hand side r_ = -R* (iterate()).
+  void newton_krylov_step(double cfl, double physical_dt, double bdf_a);
   /// The ALE step of the mesh (MeshError on every partition when one has an inverted cell).
   void move_mesh(double dt, bool bdf2);
 
@@ -189,7 +211,12 @@ class Solver {
   LuSgs lusgs_;
   StateField u_, r_, du_, un_, unm1_;
   std::vector<double> diag_, scale_;
-  std::vector<double> cfl_factor_;  ///< local CFL reduction where updates were scaled
+  std::vector<double> cfl_factor_;        ///< local CFL reduction where updates were scaled
+  std::unique_ptr<KrylovSolver> krylov_;  ///< with krylov_vectors > 0
+  StateField perturbed_, perturbed_residual_, krylov_weight_;  ///< Newton–Krylov scratch
+  std::vector<double> face_lambda_;  ///< the linearisation state's, for the preconditioner
+  int krylov_iterations_ = 0;        ///< GMRES iterations of the current run or step
+  bool newton_ = false;              ///< iterate() takes the Newton–Krylov step
   int iteration_ = 0;
   int step_ = 0;
   double time_ = 0.0;

@@ -45,9 +45,19 @@ class SpatialOperator {
   /// wall pressures.
   void evaluate(const StateField& u, StateField& residual);
 
+  /// The residual of u as evaluate() would give it with the limiter values and the lagged wall
+  /// gradients of the last evaluate() (for finite-difference Jacobian-vector products about that
+  /// state): leaves every output (primitives, gradients, spectral radii, wall pressures) and the
+  /// evaluation counter as they were.
+  void linearised_residual(const StateField& u, StateField& residual);
+  /// Keep the lagged wall gradients each evaluate() reads, for linearised_residual (a copy of the
+  /// gradients per evaluation; off by default).
+  void keep_lagged_gradients(bool keep) { keep_lagged_ = keep; }
+
   /// Keeps the limiter values of the last evaluation (helps steady convergence); cells held at
-  /// first order stay so for good.
-  void freeze_limiter(bool freeze);
+  /// first order stay so for good unless holds_for_good is false (then their holds run out as
+  /// they would).
+  void freeze_limiter(bool freeze, bool holds_for_good = true);
   [[nodiscard]] bool limiter_frozen() const { return frozen_; }
 
   /// Piecewise-constant faces everywhere (a first-order start); no effect at order 1.
@@ -115,6 +125,12 @@ class SpatialOperator {
   std::vector<Grad5> grad_;
   std::vector<double> lambda_, lambda_sum_, pb_, vgn_;
   std::vector<Vec3> vg_;
+  // linearised_residual's copies of the outputs it restores
+  StateField saved_w_;
+  std::vector<Grad5> saved_grad_, lagged_grad_;
+  StateField lagged_phi_;
+  bool keep_lagged_ = false, linearising_ = false;
+  std::vector<double> saved_lambda_, saved_lambda_sum_, saved_pb_;
 };
 
 }  // namespace ff::cfd

@@ -39,7 +39,10 @@ struct CfdSettings {
   /// Also end the sub-iterations when the loads' estimated error (load_convergence.hpp) is below
   /// this, relative (0: the residual drop alone).
   double inner_load_tolerance = 0.0;
-  int order = 2;                ///< 1 or 2
+  int order = 2;  ///< 1 or 2
+  /// Newton–Krylov sub-iterations with this many GMRES vectors (SolverOptions::krylov_vectors);
+  /// 0: LU-SGS sweeps. One rank only.
+  int krylov_vectors = 0;
   int steady_iterations = 300;  ///< the initial steady solution: at most this many iterations
   double steady_drop = 4.0;     ///< ... or this many orders
   int threads = 2;

@@ -1,0 +1,159 @@
+// The Newton–Krylov pseudo-time iteration (SolverOptions::krylov_vectors): the GMRES wrapper
+// against a direct solve, the linearised residual, and the steady Mach 3 cone slice (cone.geo,
+// structured) against Taylor–Maccoll.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include <flexflight/cfd/krylov_solver.hpp>
+#include <flexflight/cfd/solver.hpp>
+#include "cfd_test_util.hpp"
+
+namespace ff::cfd {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+TEST(KrylovSolver, SolvesANonsymmetricSystemAsADirectSolveDoes) {
+  // A block-banded, nonsymmetric, diagonally dominant system of 40 cells x 5 equations with
+  // entries of very different sizes per equation (as density and energy), and a weight that
+  // scales them alike; Jacobi preconditioner.
+  const int cells = 40, n = 5 * cells;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::VectorXd size = Eigen::VectorXd::NullaryExpr(
+      n, [](Eigen::Index i) { return std::pow(10.0, static_cast<double>(i % 5)); });
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - 7); j < std::min(n, i + 8); ++j)
+      a(i, j) = (i == j ? 6.0 : u(rng)) * size[i] / size[j];
+  Eigen::VectorXd b(n);
+  for (int i = 0; i < n; ++i) b[i] = u(rng) * size[i];
+  const Eigen::VectorXd exact = a.partialPivLu().solve(b);
+  auto to_field = [&](const Eigen::VectorXd& v) {
+    StateField f(cells);
+    for (int c = 0; c < cells; ++c) f[c] = v.segment<5>(5 * c);
+    return f;
+  };
+  auto to_vector = [&](const StateField& f) {
+    Eigen::VectorXd v(n);
+    for (int c = 0; c < cells; ++c) v.segment<5>(5 * c) = f[c];
+    return v;
+  };
+  const KrylovSolver::Product apply = [&](const StateField& v, StateField& out) {
+    out = to_field(a * to_vector(v));
+  };
+  const KrylovSolver::Product jacobi = [&](const StateField& v, StateField& out) {
+    out = to_field(to_vector(v).cwiseQuotient(a.diagonal()));
+  };
+  StateField weight = to_field(size.cwiseInverse());
+  KrylovSolver gmres(cells, 30, 5);
+  StateField x;
+  const KrylovSolver::Result r = gmres.solve(apply, jacobi, to_field(b), weight, 1e-12, x);
+  const double error = (to_vector(x) - exact).cwiseQuotient(size).cwiseAbs().maxCoeff() /
+                       exact.cwiseQuotient(size).cwiseAbs().maxCoeff();
+  std::cout << "GMRES: " << r.iterations << " iterations, residual " << r.initial_norm << " -> "
+            << r.residual_norm << ", largest scaled error against the LU solve " << error << '\n';
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.residual_norm, 1e-12 * r.initial_norm * 1.0001);
+  EXPECT_LT(error, 1e-9);
+  // One vector, no restart: not converged, but reduced, and said so.
+  KrylovSolver short_gmres(cells, 1, 0);
+  const KrylovSolver::Result s = short_gmres.solve(apply, jacobi, to_field(b), weight, 1e-12, x);
+  EXPECT_FALSE(s.converged);
+  EXPECT_TRUE(s.reduced);
+  EXPECT_LT(s.residual_norm, s.initial_norm);
+}
+
+Mesh cone_slice() {
+  const test::ConeSolution ref = test::taylor_maccoll(3.0, 10.0 * kDeg, 1.4);
+  return Mesh::read(test::mesh_from_geo(
+      "cone",
+      {{"h", 0.02}, {"cone", 10.0}, {"outer", ref.shock_angle / kDeg + 8.0}, {"structured", 1.0}},
+      "nk"));
+}
+
+// The finite-difference Jacobian-vector products need the residual of a perturbed state with the
+// limiter values and lagged wall gradients of the linearisation state, without disturbing what
+// the solver reads from the operator afterwards.
+TEST(NewtonKrylov, LinearisedResidualLeavesTheOperatorAsItWas) {
+  const Mesh mesh = cone_slice();
+  Gas gas;
+  const Vec5 inf = freestream_primitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
+  BoundaryConditions bc(mesh, gas, inf);
+  ThreadPool pool(2);
+  SpatialOperator op(mesh, gas, bc, SpatialOptions{}, pool);
+  op.keep_lagged_gradients(true);
+  StateField u(static_cast<std::size_t>(mesh.num_cells()));
+  for (int c = 0; c < mesh.num_cells(); ++c)
+    u[c] = gas.to_conservative(inf) * (1.0 + 0.05 * std::sin(30.0 * mesh.centroid[c][0]));
+  StateField r0, r1, r2;
+  op.evaluate(u, r0);
+  op.evaluate(u, r0);  // (the wall states lag one evaluation)
+  const auto pb = op.boundary_pressure();
+  const auto lambda = op.face_spectral_radius();
+  const auto grad = op.gradients();
+  const int evaluations = op.evaluations();
+  StateField up = u;
+  for (auto& x : up) x *= 1.0 + 1e-3;
+  op.linearised_residual(up, r1);
+  EXPECT_EQ(op.evaluations(), evaluations);
+  EXPECT_EQ(op.boundary_pressure(), pb);
+  EXPECT_EQ(op.face_spectral_radius(), lambda);
+  ASSERT_EQ(op.gradients().size(), grad.size());
+  for (std::size_t c = 0; c < grad.size(); ++c) ASSERT_EQ(op.gradients()[c], grad[c]);
+  EXPECT_FALSE(op.limiter_frozen());
+  // At the linearisation state itself it is the residual evaluate() gave, bit for bit.
+  op.linearised_residual(u, r2);
+  for (std::size_t c = 0; c < r0.size(); ++c) ASSERT_EQ(r2[c], r0[c]) << "cell " << c;
+}
+
+// The steady cone slice by Newton–Krylov from the free stream (krylov_start_drop 0): it
+// converges 8 orders in far fewer iterations than LU-SGS needs and meets Taylor–Maccoll within
+// 1 %. (Its large early steps make the update limit hold cells at first order, which LU-SGS
+// does not on this mesh, so the two converged states differ; fmu_flow/cfd/README.md.)
+TEST(NewtonKrylov, SteadyConeMeetsTaylorMaccoll) {
+  const Mesh mesh = cone_slice();
+  const test::ConeSolution ref = test::taylor_maccoll(3.0, 10.0 * kDeg, 1.4);
+  Gas gas;
+  const Vec5 inf = freestream_primitive(gas, 3.0, 0.0, 0.0, 101325.0, 288.15);
+  BoundaryConditions bc(mesh, gas, inf);
+  SolverOptions so;
+  so.cfl = 20.0;
+  so.cfl_start = 2.0;
+  so.max_iterations = 300;
+  so.residual_drop = 8.0;
+  so.krylov_vectors = 10;
+  so.krylov_start_drop = 0.0;
+  ThreadPool pool(2);
+  Solver solver(mesh, gas, bc, SpatialOptions{}, so, pool);
+  solver.initialise(inf);
+  const SteadyResult res = solver.run_steady();
+  StateField r;
+  solver.spatial().evaluate(solver.state(), r);
+  const Patch& wall = mesh.patches[static_cast<std::size_t>(mesh.patch_index("wall"))];
+  double ps = 0.0, as = 0.0;
+  for (int f = wall.first_face; f < wall.first_face + wall.num_faces; ++f) {
+    const double x = mesh.face_centroid[f][0];
+    if (x < 0.5 || x > 0.95) continue;
+    ps += solver.spatial()
+              .boundary_pressure()[static_cast<std::size_t>(f - mesh.num_interior_faces())] *
+          mesh.face_area[f];
+    as += mesh.face_area[f];
+  }
+  const double pc = ps / as / inf[4];
+  std::cout << "Newton-Krylov: " << res.iterations << " iterations (" << res.krylov_iterations
+            << " GMRES), " << res.orders_dropped << " orders, p_c/p_inf " << pc
+            << " (Taylor-Maccoll " << ref.surface_pressure << ", error "
+            << 100.0 * (pc / ref.surface_pressure - 1.0) << " %), cells held at first order "
+            << solver.spatial().first_order_cells() << " of " << mesh.num_cells() << '\n';
+  EXPECT_TRUE(res.converged);
+  EXPECT_LE(res.iterations, 200);
+  EXPECT_NEAR(pc / ref.surface_pressure, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace ff::cfd
