@@ -44,6 +44,10 @@ void FlowModel::register_cfd_parameters() {
             "(0: LU-SGS sweeps alone; cfd_ranks = 1 only)")
       .parameter()
       .min(0);
+  t.real("cfd_krylov_cfl", cfd_settings_.krylov_cfl,
+         "pseudo-time CFL of the Newton-Krylov sub-iterations (cfd_krylov_vectors > 0)")
+      .parameter()
+      .min(0.0);
   t.integer("cfd_steady_iterations", cfd_settings_.steady_iterations,
             "iterations of the initial steady solution, at most (0: start from the free stream)")
       .parameter()
@@ -180,6 +184,7 @@ std::vector<double> FlowModel::cfd_signature() const {
                         cfd_settings_.inner_load_tolerance,
                         static_cast<double>(cfd_settings_.order),
                         static_cast<double>(cfd_settings_.krylov_vectors),
+                        cfd_settings_.krylov_cfl,
                         static_cast<double>(cfd_settings_.steady_iterations),
                         cfd_settings_.steady_drop,
                         static_cast<double>(cfd_settings_.threads),

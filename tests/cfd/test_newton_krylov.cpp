@@ -155,5 +155,58 @@ TEST(NewtonKrylov, SteadyConeMeetsTaylorMaccoll) {
   EXPECT_NEAR(pc / ref.surface_pressure, 1.0, 0.01);
 }
 
+// One BDF1 physical step of the cone slice (no limiter) from its steady solution with a 2 %
+// density perturbation, converged by LU-SGS sub-iterations and by Newton–Krylov sub-iterations:
+// the same discrete equations, so the same state to the iteration error.
+TEST(NewtonKrylov, DualTimeStepConvergesToTheLuSgsSolution) {
+  const Mesh mesh = cone_slice();
+  Gas gas;
+  const double m = 3.0;
+  const Vec5 inf = freestream_primitive(gas, m, 0.0, 0.0, 101325.0, 288.15);
+  BoundaryConditions bc(mesh, gas, inf);
+  SpatialOptions sp;
+  sp.limiter = false;
+  SolverOptions so;
+  so.cfl = 20.0;
+  so.cfl_start = 2.0;
+  so.max_iterations = 4000;
+  so.residual_drop = 11.0;
+  ThreadPool pool(2);
+  Solver steady(mesh, gas, bc, sp, so, pool);
+  steady.initialise(inf);
+  ASSERT_TRUE(steady.run_steady().converged);
+  StateField start = steady.state();
+  for (int c = 0; c < mesh.num_cells(); ++c)
+    start[c] *= 1.0 + 0.02 * std::sin(20.0 * mesh.centroid[c][0]);
+  const double dt = 5.0 * 0.02 / (m * 340.0 + 340.0);  // about 5 cell transits of u + c
+  auto step = [&](int krylov_vectors, int inner) {
+    SolverOptions o = so;
+    o.krylov_vectors = krylov_vectors;
+    o.inner_iterations = inner;
+    o.inner_drop = 10.0;
+    Solver s(mesh, gas, bc, sp, o, pool);
+    s.state() = start;
+    s.advance(dt);
+    const StepReport report = s.last_step();
+    std::cout << (krylov_vectors > 0 ? "Newton-Krylov" : "LU-SGS") << ": " << report.iterations
+              << " sub-iterations (" << report.krylov_iterations << " GMRES), "
+              << report.orders_dropped << " orders, " << report.iteration_seconds
+              << " s, cells held at first order " << s.spatial().first_order_cells() << '\n';
+    return std::pair{report, s.state()};
+  };
+  const auto [lusgs, lusgs_state] = step(0, 3000);
+  const auto [newton, newton_state] = step(10, 60);
+  ASSERT_TRUE(lusgs.converged);
+  ASSERT_TRUE(newton.converged);
+  double diff = 0.0;
+  for (std::size_t c = 0; c < lusgs_state.size(); ++c)
+    diff = std::max(diff, ((newton_state[c] - lusgs_state[c]).array() /
+                           lusgs_state[c].array().abs().max(1e-3 * lusgs_state[c].norm()))
+                              .abs()
+                              .maxCoeff());
+  std::cout << "largest relative difference of a cell's state: " << diff << '\n';
+  EXPECT_LT(diff, 1e-8);
+}
+
 }  // namespace
 }  // namespace ff::cfd

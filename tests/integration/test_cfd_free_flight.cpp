@@ -249,3 +249,50 @@ TEST(CfdFreeFlight, LogsTheCostPerStep) {
 }
 
 }  // namespace
+
+// Newton–Krylov sub-iterations (cfd_krylov_vectors) at second order on the same body: 10 coupled
+// steps, each converged 6 orders, by two different Newton–Krylov settings (GMRES vectors and
+// CFL). The converged steps solve the same discrete equations, so the two flights' loads agree
+// to the iteration error and the initial steady solutions' difference (their limiters froze at
+// different states): measured 1.3e-6 of the largest |F| component and 6.1e-5 of |M|'s (bound
+// 1e-4 of each). With first-order holds set during the Newton iterations the moments differed
+// by 1.4e-3.
+TEST(CfdFreeFlight, NewtonKrylovConvergesEverySecondOrderStep) {
+  const std::string common =
+      "--set flow.model=cfd --set flow.mesh_file=flow_cfd_body.msh --set flow.cfd_order=2 "
+      "--set flow.cfd_threads=2 --set flow.cfd_inner_drop=6 --set flow.cfd_inner_iterations=60 ";
+  const double stop = 10 * kStep;
+  const double wall_a = run(flight(common + "--set flow.cfd_krylov_vectors=10 "
+                                            "--set flow.cfd_krylov_cfl=2000",
+                                   "nk_a.csv", stop),
+                            "nk_a.log");
+  const double wall_b = run(flight(common + "--set flow.cfd_krylov_vectors=20 "
+                                            "--set flow.cfd_krylov_cfl=500",
+                                   "nk_b.csv", stop),
+                            "nk_b.log");
+  const Columns a = read_csv("nk_a.csv"), b = read_csv("nk_b.csv");
+  ASSERT_EQ(a.at("time").size(), 11u);
+  ASSERT_EQ(b.at("time").size(), 11u);
+  EXPECT_EQ(a.at("flow.cfd_unconverged_steps").back(), 0.0);
+  EXPECT_EQ(b.at("flow.cfd_unconverged_steps").back(), 0.0);
+  double worst_used = 0;
+  for (std::size_t i = 1; i < a.at("time").size(); ++i)
+    worst_used =
+        std::max({worst_used, a.at("flow.cfd_inner_used")[i], b.at("flow.cfd_inner_used")[i]});
+  for (const char* vec : {"flow.F_B", "flow.M_B"}) {
+    double magnitude = 0, diff = 0;
+    for (int k = 1; k <= 3; ++k) {
+      const std::string name = std::string(vec) + "[" + std::to_string(k) + "]";
+      magnitude = std::max(magnitude, max_abs(a.at(name)));
+      for (std::size_t i = 0; i < a.at(name).size(); ++i)
+        diff = std::max(diff, std::abs(a.at(name)[i] - b.at(name)[i]));
+    }
+    std::printf("  %s: largest difference %.3g of the largest component %.4g (%.2g)\n", vec, diff,
+                magnitude, diff / magnitude);
+    EXPECT_LT(diff, 1e-4 * magnitude) << vec;
+  }
+  std::printf(
+      "  Newton-Krylov flights: %.1f s and %.1f s wall, at most %.0f sub-iterations a step\n",
+      wall_a, wall_b, worst_used);
+  EXPECT_LE(worst_used, 40.0);
+}

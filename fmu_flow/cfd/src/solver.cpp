@@ -174,7 +174,10 @@ Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration
     const HaloField fields[] = {halo_field(u_), halo_field(scale_)};
     coupling_->exchange(fields);
   }
-  if (options_.local_first_order_hold > 0 && spatial_.second_order() &&
+  // Newton–Krylov iterations set no holds: a hold changes the discrete equations in the middle
+  // of the Newton iteration, and where it falls depends on the iteration's path (two settings
+  // then converge to loads 1e-3 apart instead of 6e-5; tests/integration, NewtonKrylov...).
+  if (options_.local_first_order_hold > 0 && spatial_.second_order() && !newton_ &&
       !spatial_.limiter_frozen()) {
     const bool permanent = options_.steady_hold_permanent && physical_dt <= 0.0;
     const int until = permanent ? std::numeric_limits<int>::max()

@@ -48,6 +48,7 @@ cfd::SolverOptions solver_options(const CfdSettings& s) {
   if (!(s.inner_load_tolerance >= 0))
     throw std::invalid_argument("cfd_inner_load_tolerance must be >= 0");
   if (s.krylov_vectors < 0) throw std::invalid_argument("cfd_krylov_vectors must be >= 0");
+  if (!(s.krylov_cfl > 0)) throw std::invalid_argument("cfd_krylov_cfl must be > 0");
   if (s.steady_iterations < 0) throw std::invalid_argument("cfd_steady_iterations must be >= 0");
   cfd::SolverOptions o;
   o.cfl = s.cfl;
@@ -55,6 +56,7 @@ cfd::SolverOptions solver_options(const CfdSettings& s) {
   o.inner_iterations = s.inner_iterations;
   o.inner_drop = s.inner_drop;
   o.krylov_vectors = s.krylov_vectors;
+  o.krylov_cfl = s.krylov_cfl;
   o.max_iterations = s.steady_iterations;
   o.residual_drop = s.steady_drop;
   return o;

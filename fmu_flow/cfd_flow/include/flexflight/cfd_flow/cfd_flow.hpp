@@ -43,6 +43,7 @@ struct CfdSettings {
   /// Newton–Krylov sub-iterations with this many GMRES vectors (SolverOptions::krylov_vectors);
   /// 0: LU-SGS sweeps. One rank only.
   int krylov_vectors = 0;
+  double krylov_cfl = 200.0;    ///< pseudo-time CFL of the Newton–Krylov sub-iterations
   int steady_iterations = 300;  ///< the initial steady solution: at most this many iterations
   double steady_drop = 4.0;     ///< ... or this many orders
   int threads = 2;
