@@ -8,6 +8,7 @@
 
 #include <flexflight/cfd/solver.hpp>
 #include "cfd_test_util.hpp"
+#include "wall_pressure.hpp"
 
 namespace ff::cfd {
 namespace {
@@ -47,17 +48,7 @@ void check_cone(double cone_deg, double h, bool structured = false) {
   solver.spatial().evaluate(solver.state(), r);
   // Mean surface pressure over the downstream half of the cone (the conical solution is
   // self-similar; the apex region is resolved by fewer cells per distance from the tip).
-  const Patch& wall = mesh.patches[static_cast<std::size_t>(mesh.patch_index("wall"))];
-  double ps = 0.0, as = 0.0;
-  for (int f = wall.first_face; f < wall.first_face + wall.num_faces; ++f) {
-    const double x = mesh.face_centroid[f][0];
-    if (x < 0.5 || x > 0.95) continue;
-    ps += solver.spatial()
-              .boundary_pressure()[static_cast<std::size_t>(f - mesh.num_interior_faces())] *
-          mesh.face_area[f];
-    as += mesh.face_area[f];
-  }
-  const double pc = ps / as / inf[4];
+  const double pc = test::mean_wall_pressure(mesh, solver.spatial(), 0.5, 0.95) / inf[4];
   const double q = 0.5 * g * m * m;
   std::cout << "cone " << cone_deg << " deg, cells " << mesh.num_cells() << ": p_c/p_inf " << pc
             << " (Taylor-Maccoll " << ref.surface_pressure << ", error "

@@ -11,6 +11,7 @@
 #include <flexflight/cfd/krylov_solver.hpp>
 #include <flexflight/cfd/solver.hpp>
 #include "cfd_test_util.hpp"
+#include "wall_pressure.hpp"
 
 namespace ff::cfd {
 namespace {
@@ -134,17 +135,7 @@ TEST(NewtonKrylov, SteadyConeMeetsTaylorMaccoll) {
   const SteadyResult res = solver.run_steady();
   StateField r;
   solver.spatial().evaluate(solver.state(), r);
-  const Patch& wall = mesh.patches[static_cast<std::size_t>(mesh.patch_index("wall"))];
-  double ps = 0.0, as = 0.0;
-  for (int f = wall.first_face; f < wall.first_face + wall.num_faces; ++f) {
-    const double x = mesh.face_centroid[f][0];
-    if (x < 0.5 || x > 0.95) continue;
-    ps += solver.spatial()
-              .boundary_pressure()[static_cast<std::size_t>(f - mesh.num_interior_faces())] *
-          mesh.face_area[f];
-    as += mesh.face_area[f];
-  }
-  const double pc = ps / as / inf[4];
+  const double pc = test::mean_wall_pressure(mesh, solver.spatial(), 0.5, 0.95) / inf[4];
   std::cout << "Newton-Krylov: " << res.iterations << " iterations (" << res.krylov_iterations
             << " GMRES), " << res.orders_dropped << " orders, p_c/p_inf " << pc
             << " (Taylor-Maccoll " << ref.surface_pressure << ", error "
