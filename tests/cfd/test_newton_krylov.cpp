@@ -114,8 +114,8 @@ TEST(NewtonKrylov, LinearisedResidualLeavesTheOperatorAsItWas) {
 
 // The steady cone slice by Newton–Krylov from the free stream (krylov_start_drop 0): it
 // converges 8 orders in far fewer iterations than LU-SGS needs and meets Taylor–Maccoll within
-// 1 %. (Its large early steps make the update limit hold cells at first order, which LU-SGS
-// does not on this mesh, so the two converged states differ; fmu_flow/cfd/README.md.)
+// 1 %. (The limiter freezes at the first iteration's state, so its answer is not LU-SGS's, which
+// freezes after 4 orders: +0.26 % against -0.05 %; fmu_flow/cfd/README.md.)
 TEST(NewtonKrylov, SteadyConeMeetsTaylorMaccoll) {
   const Mesh mesh = cone_slice();
   const test::ConeSolution ref = test::taylor_maccoll(3.0, 10.0 * kDeg, 1.4);

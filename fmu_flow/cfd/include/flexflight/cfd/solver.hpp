@@ -53,7 +53,10 @@ struct SolverOptions {
   /// update limit scales it in many cells, which then stay first order for good. Dual time
   /// steps start from the last step's solution and use Newton–Krylov from their first
   /// sub-iteration, with the limiter values of that sub-iteration.
-  double krylov_start_drop = 2.0;
+  /// With the default, 4 as limiter_freeze_drop, the limiter freezes where LU-SGS alone freezes
+  /// it, and both converge to the same solution (an earlier freeze keeps the limiter values of
+  /// a less converged state: on the cone slice p_c moves by 0.1-0.3 %).
+  double krylov_start_drop = 4.0;
   /// Largest pseudo-time CFL of the Newton–Krylov iterations: dual time uses it from the first
   /// sub-iteration; steady runs grow the CFL from where Newton–Krylov began in proportion to
   /// the residual's fall (switched evolution relaxation) up to it.
