@@ -176,7 +176,7 @@ Vec5 Solver::iterate(double cfl, double physical_dt, double bdf_a, int iteration
   }
   // Newton–Krylov iterations set no holds: a hold changes the discrete equations in the middle
   // of the Newton iteration, and where it falls depends on the iteration's path (two settings
-  // then converge to loads 1e-3 apart instead of 6e-5; tests/integration, NewtonKrylov...).
+  // then converge to moments 1.4e-3 apart instead of 8e-7; integration_cfd_free_flight).
   if (options_.local_first_order_hold > 0 && spatial_.second_order() && !newton_ &&
       !spatial_.limiter_frozen()) {
     const bool permanent = options_.steady_hold_permanent && physical_dt <= 0.0;

@@ -15,7 +15,6 @@ void Solver::newton_krylov_step(double cfl, double physical_dt, double bdf_a) {
   const auto cells = static_cast<std::size_t>(nc);
   // r_ holds -R*(u) and diag_ the pseudo-time plus physical-time diagonal (iterate()).
   const auto& lsum = spatial_.cell_spectral_radius();
-  face_lambda_ = spatial_.face_spectral_radius();  // perturbed evaluations overwrite them
   // State scale per equation (mass, momentum vector, energy): the RMS over the cells.
   Vec5 scale = Vec5::Zero();
   for (const Vec5& u : u_) {
@@ -55,7 +54,9 @@ void Solver::newton_krylov_step(double cfl, double physical_dt, double bdf_a) {
     });
   };
   const KrylovSolver::Product lusgs = [&](const StateField& rhs, StateField& out) {
-    lusgs_.solve(u_, rhs, diag_, face_lambda_, spatial_.face_grid_speed(), out, pool_);
+    // (linearised_residual leaves the spectral radii those of u_)
+    lusgs_.solve(u_, rhs, diag_, spatial_.face_spectral_radius(), spatial_.face_grid_speed(), out,
+                 pool_);
   };
   const KrylovSolver::Result result =
       krylov_->solve(jacobian, lusgs, r_, krylov_weight_, options_.krylov_tolerance, du_);

@@ -63,7 +63,7 @@ void SpatialOperator::hold_first_order(int cell, int until) {
 void SpatialOperator::linearised_residual(const StateField& u, StateField& residual) {
   // The wall states read the lagged gradients: those the last evaluate() read.
   saved_grad_.swap(grad_);
-  if (keep_lagged_) grad_ = lagged_grad_;
+  grad_ = keep_lagged_ ? lagged_grad_ : saved_grad_;
   saved_w_ = w_;
   saved_lambda_ = lambda_;
   saved_lambda_sum_ = lambda_sum_;

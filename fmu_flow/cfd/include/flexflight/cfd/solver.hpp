@@ -49,13 +49,11 @@ struct SolverOptions {
   int krylov_vectors = 0;
   double krylov_tolerance = 0.1;  ///< GMRES's relative residual reduction per Newton step
   /// Steady runs: LU-SGS until the residual fell this many orders (at second order), then
-  /// Newton–Krylov with the limiter frozen. From the free stream a Newton step is too bold: the
-  /// update limit scales it in many cells, which then stay first order for good. Dual time
-  /// steps start from the last step's solution and use Newton–Krylov from their first
-  /// sub-iteration, with the limiter values of that sub-iteration.
-  /// With the default, 4 as limiter_freeze_drop, the limiter freezes where LU-SGS alone freezes
-  /// it, and both converge to the same solution (an earlier freeze keeps the limiter values of
-  /// a less converged state: on the cone slice p_c moves by 0.1-0.3 %).
+  /// Newton–Krylov with the limiter frozen. With the default, limiter_freeze_drop's 4, the
+  /// limiter freezes where LU-SGS alone freezes it and both reach the same solution (an earlier
+  /// freeze keeps the limiter values of a less converged state: on the cone slice p_c moves by
+  /// 0.1-0.3 %). Dual-time steps use Newton–Krylov from their first sub-iteration, with that
+  /// sub-iteration's limiter values.
   double krylov_start_drop = 4.0;
   /// Largest pseudo-time CFL of the Newton–Krylov iterations: dual time uses it from the first
   /// sub-iteration; steady runs grow the CFL from where Newton–Krylov began in proportion to
@@ -217,9 +215,8 @@ class Solver {
   std::vector<double> cfl_factor_;        ///< local CFL reduction where updates were scaled
   std::unique_ptr<KrylovSolver> krylov_;  ///< with krylov_vectors > 0
   StateField perturbed_, perturbed_residual_, krylov_weight_;  ///< Newton–Krylov scratch
-  std::vector<double> face_lambda_;  ///< the linearisation state's, for the preconditioner
-  int krylov_iterations_ = 0;        ///< GMRES iterations of the current run or step
-  bool newton_ = false;              ///< iterate() takes the Newton–Krylov step
+  int krylov_iterations_ = 0;  ///< GMRES iterations of the current run or step
+  bool newton_ = false;        ///< iterate() takes the Newton–Krylov step
   int iteration_ = 0;
   int step_ = 0;
   double time_ = 0.0;
