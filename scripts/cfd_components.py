@@ -4,7 +4,8 @@
 Splits the wall faces of `<output>_surface.vtp` into the body's parts and integrates (p - p_inf)
 over each: body faces are those on the profile r(x) of a station table (x,r; within --tol of the
 local radius), split at the given x cuts; faces off the profile are the fins; faces of the base
-plane (normal along x at the profile's last station) are the base. Per part it prints CX, CN and
+plane (normal along x at the profile's last station) are the base; --fin-cuts splits the fins
+by their faces' x likewise (e.g. wings and tails). Per part it prints CX, CN and
 Cm about the moment centre (mesh axes as flexflight-cfd's: x aft, z up; CN = CFz, Cm = CMy)
 and, with --alpha, CN_alpha and Cm_alpha = (C - C(alpha = 0)) / sin(alpha) when --zero gives
 the alpha = 0 surface of the same mesh (else C / sin(alpha)). The parts' sum is checked against
@@ -13,7 +14,7 @@ the whole wall.
 Usage:
   python3 scripts/cfd_components.py SURFACE.vtp --case CASE.cfg --profile BODY.csv
       --cuts nose=0.0986,cylinder=0.11966,boattail=inf [--alpha 2 [--zero SURFACE0.vtp]]
-      [--tol 0.02] [--format md|csv]
+      [--fin-cuts wings=3.0,tails=inf] [--tol 0.02] [--format md|csv]
 The case file gives mach, p_inf (101325), gamma (1.4), ref_area, ref_length, moment_center
 (flexflight-cfd's keys and defaults). --cuts names the body's parts by their aft ends, in order.
 Exit codes: 0 done, 2 bad input.
@@ -102,8 +103,10 @@ def read_profile(path):
     return rows[:, ix], rows[:, ir]
 
 
-def parts_of(centroid, normal, x_prof, r_prof, cuts, tol):
-    """Part index per face: 0..len(cuts)-1 body parts, len(cuts) fins, len(cuts)+1 base."""
+def parts_of(centroid, normal, x_prof, r_prof, cuts, tol, fin_cuts=()):
+    """Part index per face: 0..len(cuts)-1 body parts, then the fin parts (one without
+    fin_cuts, else one per fin cut), then the base."""
+    n_fins = max(len(fin_cuts), 1)
     x, r = centroid[:, 0], np.hypot(centroid[:, 1], centroid[:, 2])
     d = 2.0 * r_prof.max()
     on_profile = np.abs(r - np.interp(x, x_prof, r_prof)) < tol * d
@@ -113,7 +116,11 @@ def parts_of(centroid, normal, x_prof, r_prof, cuts, tol):
     body = on_profile & ~base
     part[body] = np.searchsorted(ends, x[body])
     part[body & (part >= len(cuts))] = len(cuts) - 1
-    part[base] = len(cuts) + 1
+    fins = ~on_profile & ~base
+    if fin_cuts:
+        k = np.minimum(np.searchsorted([c for _, c in fin_cuts], x[fins]), n_fins - 1)
+        part[fins] = len(cuts) + k
+    part[base] = len(cuts) + n_fins
     return part
 
 
@@ -139,6 +146,8 @@ def main():
     ap.add_argument("--case", required=True)
     ap.add_argument("--profile", required=True)
     ap.add_argument("--cuts", required=True, help="name=x_end,... (x_end may be inf)")
+    ap.add_argument("--fin-cuts", default=None,
+                    help="the fins' parts, name=x_end,... by the faces' x (default: one part)")
     ap.add_argument("--alpha", type=float, default=None, help="angle of attack of SURFACE, deg")
     ap.add_argument("--zero", default=None, help="the alpha = 0 surface of the same mesh")
     ap.add_argument("--tol", type=float, default=0.02, help="profile tolerance, diameters")
@@ -147,26 +156,31 @@ def main():
     ap.add_argument("--format", choices=("md", "csv"), default="md")
     args = ap.parse_args()
 
-    cuts = []
-    for item in args.cuts.split(","):
-        name, eq, x = item.partition("=")
-        try:
-            cuts.append((name.strip(), float(x)))
-        except ValueError:
-            fail(f"--cuts: '{item}' is not name=x")
-        if not eq or not name.strip():
-            fail(f"--cuts: '{item}' is not name=x")
-    if [c for _, c in cuts] != sorted(c for _, c in cuts):
-        fail("--cuts: the x ends must increase")
+    def parse_cuts(text, option):
+        out = []
+        for item in text.split(","):
+            name, eq, x = item.partition("=")
+            try:
+                out.append((name.strip(), float(x)))
+            except ValueError:
+                fail(f"{option}: '{item}' is not name=x")
+            if not eq or not name.strip():
+                fail(f"{option}: '{item}' is not name=x")
+        if [c for _, c in out] != sorted(c for _, c in out):
+            fail(f"{option}: the x ends must increase")
+        return out
+
+    cuts = parse_cuts(args.cuts, "--cuts")
+    fin_cuts = parse_cuts(args.fin_cuts, "--fin-cuts") if args.fin_cuts else []
     case = read_case(args.case)
     x_prof, r_prof = read_profile(args.profile)
-    names = [n for n, _ in cuts] + ["fins", "base"]
+    names = [n for n, _ in cuts] + ([n for n, _ in fin_cuts] or ["fins"]) + ["base"]
 
     def evaluate(path):
         surface = read_surface(path)
         centroid, vector_area, _, patch = surface
         normal = vector_area / np.linalg.norm(vector_area, axis=1)[:, None]
-        parts = parts_of(centroid, normal, x_prof, r_prof, cuts, args.tol)
+        parts = parts_of(centroid, normal, x_prof, r_prof, cuts, args.tol, fin_cuts)
         wall_patches = args.wall_patch
         if wall_patches is None:  # the patches with faces on the body's profile
             wall_patches = sorted(set(patch[parts < len(cuts)].tolist()))

@@ -10,6 +10,7 @@
 #   scripts/setup.sh bench      the benchmarks (bench/*/bench_*), minutes
 #   scripts/setup.sh cfd-bench  the CFD benchmark against OpenFOAM's rhoCentralFoam, up to an hour
 #   scripts/setup.sh cfd-study  CFD grid-convergence studies (sting body, ARL finner, AIM-7), out/cfd_study/
+#   scripts/setup.sh cfd-tables the ARL and AIM-7 coefficient tables from CFD sweeps, out/cfd_tables/ (~1 h)
 #   scripts/setup.sh lint       clang-format and clang-tidy (house style, CONTRIBUTING.md) on the whole tree
 #   scripts/setup.sh validate   every validation case through the Python module: out/validation/index.html
 #   scripts/setup.sh fuzz       random fmi2 call sequences per shipped FMU (FF_FUZZ_SEQUENCES, 1e5)
@@ -108,6 +109,30 @@ case "$job" in
     study aim7_family1 examples/flexible_missile/missile_cfd.geo \
       examples/flexible_missile/cfd_study.cfg 1.0,0.794,0.63 --x-ref 9.7537 --geo-set family=1 \
       --set max_iterations=1500
+    ;;
+  cfd-tables)
+    # Coefficient-model tables from second-order Euler sweeps on the finest mesh of each grid
+    # family (scripts/cfd_table.py); the shipped copies are fmu_flow/resources/
+    # {arl_finner,aim7}_cfd_coefficients.csv. Cmq and Clp come from the strip model's tables.
+    tables="$root/out/cfd_tables"
+    mkdir -p "$tables"
+    cfd_table() {
+      /usr/bin/python3 "$root/scripts/cfd_table.py" --cfd "$build/fmu_flow/cfd/flexflight-cfd" \
+        --threads "$jobs" "$@"
+    }
+    cfd_table --name arl_finner --out "$tables/arl_finner" \
+      --geo "$root/examples/arl_finner/arl_finner_cfd.geo" --scale 0.63 \
+      --case "$root/examples/arl_finner/cfd_study.cfg" --mach 2.8,2.95,3.1 --alpha 0,2,5,10 \
+      --moment-center 0.09211 --cant 0.021468 \
+      --strip-table "$build/fmu_flow/aero/fmu/arl_finner_coefficients.csv"
+    res="$root/fmu_flow/resources"
+    "$build/fmu_flow/aero/flexflight-strip-table" --body "$res/aim7_body.csv" \
+      --fins "$res/aim7_fins.csv" --drag "$res/aim7_drag.csv" --diameter 0.203 --x-cg 1.98 \
+      --mach 2.8,3.0 --body-strips 200 --fin-strips 10 -o "$tables/aim7_strip_coefficients.csv"
+    cfd_table --name aim7 --out "$tables/aim7" \
+      --geo "$root/examples/flexible_missile/missile_cfd.geo" --geo-set family=1 --scale 0.63 \
+      --case "$root/examples/flexible_missile/cfd_study.cfg" --mach 2.8,3.0 --alpha 0,2,4 \
+      --moment-center 1.98 --strip-table "$tables/aim7_strip_coefficients.csv"
     ;;
   lint)
     bash "$root/scripts/lint.sh" "$build" "$jobs"

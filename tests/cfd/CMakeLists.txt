@@ -39,6 +39,11 @@ if(ff_gci_python)
     COMMAND ${ff_gci_python} ${CMAKE_CURRENT_SOURCE_DIR}/test_cfd_components.py
     LABELS unit TIMEOUT 60)
   set_tests_properties(cfd_components PROPERTIES SKIP_RETURN_CODE 77)
+  # scripts/cfd_table.py (the coefficient-model table from a sweep) on a sweep written by the test.
+  ff_add_command_test(cfd_table_script
+    COMMAND ${ff_gci_python} -m unittest -v test_cfd_table
+    LABELS unit TIMEOUT 60)
+  set_tests_properties(cfd_table_script PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 # The 10 degree cone at Mach 3, alpha = 2 deg, against Stone's first-order theory (issue 14):
 # mesh pairs of the tetrahedral geo/cone3d.geo and the structured geo/cone3d_structured.geo in

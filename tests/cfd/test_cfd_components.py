@@ -138,13 +138,16 @@ class CfdComponents(unittest.TestCase):
         write_vtp(path, [t for t, _ in self.all], ps, [1 if g == "far" else 0 for _, g in self.all])
         return path, ps
 
-    def expected(self, ps):
-        """Per part (CX, CN, Cm about the origin): the same sums, written out independently."""
+    def expected(self, ps, fin_split=None):
+        """Per part (CX, CN, Cm about the origin): the same sums, written out independently;
+        fin_split = x: the fin faces ahead of x are "fore", the others "aft"."""
         out = {}
         for (t, g), p in zip(self.all, ps):
             if g == "far":
                 continue
             part = {"fin+": "fins", "fin-": "fins"}.get(g, g)
+            if part == "fins" and fin_split is not None:
+                part = "fore" if t.mean(axis=0)[0] < fin_split else "aft"
             s = 0.5 * np.cross(t[1] - t[0], t[2] - t[0])
             force = (p - P_INF) * s
             moment = np.cross(t.mean(axis=0), force)
@@ -152,6 +155,27 @@ class CfdComponents(unittest.TestCase):
             v += [force[0] / (Q * math.pi * R * R), force[2] / (Q * math.pi * R * R),
                   moment[1] / (Q * math.pi * R * R * 2 * R)]
         return out
+
+    def test_fin_cuts_split_the_fins_by_x(self):
+        # the plate's two triangles a side have centroids at x = 1.667 and 1.833
+        path, ps = self.surface("a2.vtp", a=-0.3, p_base=0.4 * P_INF, p_fin=1.2 * P_INF)
+        got = self.table(self.run_script(path, "--fin-cuts", "fore=1.75,aft=inf"))
+        want = self.expected(ps, fin_split=1.75)
+        self.assertNotIn("fins", got)
+        for part in ("fore", "aft", "base"):
+            for k, key in enumerate(("CX", "CN", "Cm")):
+                self.assertAlmostEqual(got[part][key], want[part][k], delta=1e-9,
+                                       msg=f"{part} {key}")
+        # the faces each part got (the fin's loads are along y, so the sums above cannot tell)
+        sys.path.insert(0, os.path.dirname(SCRIPT))
+        import cfd_components
+        centroid = np.array([[1.6, 0, 0.4], [1.9, 0, 0.4], [1.9, 0.25, 0.0], [L, 0.1, 0.0]])
+        normal = np.array([[0, 1.0, 0], [0, -1.0, 0], [0, 1.0, 0], [1.0, 0, 0]])
+        x_prof, r_prof = np.array([0.0, 1.0, 2.0]), np.array([0.0, R, R])
+        parts = cfd_components.parts_of(centroid, normal, x_prof, r_prof,
+                                        [("cone", 1.0), ("cylinder", math.inf)], 0.02,
+                                        [("fore", 1.75), ("aft", math.inf)])
+        self.assertEqual(parts.tolist(), [2, 3, 1, 4])  # fore, aft, cylinder, base
 
     def run_script(self, *args):
         return subprocess.run([sys.executable, SCRIPT, *args, "--case", self.case, "--profile",

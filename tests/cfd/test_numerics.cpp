@@ -249,15 +249,37 @@ TEST(CfdSweep, FitsTheCoefficientModelColumns) {
     p.mach = 2.0;
     p.alpha_deg = a;
     const double s = std::sin(a * std::numbers::pi / 180.0);  // the model's form
-    p.result.forces.cf = Vec3(0.3 + 2.5 * s * s, 0.0, 4.0 * s);
-    p.result.forces.cm = Vec3(0.0, -7.0 * s, 0.0);
+    p.result.forces.cf = Vec3(0.3 + 2.5 * s * s, 0.0, 4.0 * s + 9.0 * s * std::abs(s));
+    p.result.forces.cm = Vec3(0.0, -7.0 * s + 6.0 * s * std::abs(s), 0.0);
     pts.push_back(p);
   }
   const ModelRow row = fit_model_row(2.0, pts);
   EXPECT_NEAR(row.cx0, 0.3, 1e-12);
   EXPECT_NEAR(row.cx2, 2.5, 1e-10);
+  EXPECT_NEAR(row.cna, 4.0, 1e-10);
+  EXPECT_NEAR(row.cma, -7.0, 1e-10);
+  EXPECT_NEAR(row.cn2, 9.0, 1e-9);
+  EXPECT_NEAR(row.cm2, 6.0, 1e-9);
+}
+
+TEST(CfdSweep, SymmetricAnglesGiveALinearFit) {
+  // -2, 0, 2 deg: one size of alpha, so s and s|s| are not separable and CN2 = Cm2 = 0; the
+  // slope is the least-squares line's.
+  std::vector<SweepPoint> pts;
+  for (double a : {-2.0, 0.0, 2.0}) {
+    SweepPoint p;
+    p.mach = 2.0;
+    p.alpha_deg = a;
+    const double s = std::sin(a * std::numbers::pi / 180.0);
+    p.result.forces.cf = Vec3(0.3, 0.0, 4.0 * s);
+    p.result.forces.cm = Vec3(0.0, -7.0 * s, 0.0);
+    pts.push_back(p);
+  }
+  const ModelRow row = fit_model_row(2.0, pts);
   EXPECT_NEAR(row.cna, 4.0, 1e-12);
   EXPECT_NEAR(row.cma, -7.0, 1e-12);
+  EXPECT_EQ(row.cn2, 0.0);
+  EXPECT_EQ(row.cm2, 0.0);
 }
 
 }  // namespace

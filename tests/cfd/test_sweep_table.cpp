@@ -3,10 +3,13 @@
 // coefficients and from a flexflight-cfd sweep run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <flexflight/aero/coefficient_table.hpp>
 #include <fstream>
+#include <iterator>
 #include <numbers>
+#include <sstream>
 
 #include <flexflight/cfd/sweep.hpp>
 #include "cfd_test_util.hpp"
@@ -23,8 +26,9 @@ TEST(CfdSweepTable, CoefficientModelReaderLoadsTheFittedTable) {
       p.mach = mach;
       p.alpha_deg = a;
       const double s = std::sin(a * std::numbers::pi / 180.0);
-      p.result.forces.cf = Vec3(0.3 / mach + 2.5 * s * s, 0.0, 3.0 * mach * s);
-      p.result.forces.cm = Vec3(0.0, -7.0 * mach * s, 0.0);
+      p.result.forces.cf =
+          Vec3(0.3 / mach + 2.5 * s * s, 0.0, 3.0 * mach * s + 8.0 * s * std::abs(s));
+      p.result.forces.cm = Vec3(0.0, -7.0 * mach * s + 4.0 * s * std::abs(s), 0.0);
       pts.push_back(p);
     }
   ASSERT_TRUE(write_sweep_tables("table_known", pts, {"a comment line"}));
@@ -38,11 +42,58 @@ TEST(CfdSweepTable, CoefficientModelReaderLoadsTheFittedTable) {
     EXPECT_NEAR(r.CX2, 2.5, 1e-8);
     EXPECT_NEAR(r.CNa, 3.0 * mach, 1e-9);
     EXPECT_NEAR(r.Cma, -7.0 * mach, 1e-9);
+    EXPECT_NEAR(r.CN2, 8.0, 1e-8);
+    EXPECT_NEAR(r.Cm2, 4.0, 1e-8);
     EXPECT_EQ(r.Cmq, 0.0);
   }
   // One angle per Mach number: no model table.
   std::vector<SweepPoint> one{pts[0], pts[3]};
   EXPECT_FALSE(write_sweep_tables("table_one", one));
+}
+
+TEST(CfdSweepTable, DivergedPointsRerunAtHalfTheCflAndFailuresKeepTheOthers) {
+  // Points in the model's form from a stand-in solver: Mach 3, alpha 5 diverges at CFL 20 and
+  // converges at 10; Mach 2, alpha 5 always diverges. The sweep reruns the first, leaves the
+  // second out, writes the tables from the other five and then throws naming the failure.
+  CaseSetup setup;
+  setup.output = "table_retry";
+  setup.solver.cfl = 20.0;
+  setup.sweep_mach = {2.0, 3.0};
+  setup.sweep_alpha_deg = {0.0, 2.0, 5.0};
+  std::vector<double> cfl_of_runs;
+  auto run_point = [&](const CaseSetup& s) {
+    cfl_of_runs.push_back(s.solver.cfl);
+    if (s.alpha_deg == 5.0 && (s.mach == 2.0 || s.solver.cfl > 10.0))
+      throw DivergedError("the residual rose", 7);
+    CaseResult r;
+    const double sa = std::sin(s.alpha_deg * std::numbers::pi / 180.0);
+    r.forces.cf = Vec3(0.3, 0.0, 3.0 * s.mach * sa);
+    r.forces.cm = Vec3(0.0, -7.0 * sa, 0.0);
+    return r;
+  };
+  std::ostringstream log;
+  try {
+    (void)run_sweep(setup, log, run_point, true);
+    FAIL() << "a failed point must be reported";
+  } catch (const DivergedError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("1 of 6 points failed"), std::string::npos) << what;
+    EXPECT_NE(what.find("Mach 2, alpha 5 deg"), std::string::npos) << what;
+  }
+  // Mach 2, alpha 5: CFL 20, 10, 5 (two reruns); Mach 3, alpha 5: 20, then 10.
+  EXPECT_EQ(std::count(cfl_of_runs.begin(), cfl_of_runs.end(), 5.0), 1);
+  EXPECT_EQ(cfl_of_runs.size(), 6u + 3u);
+  const auto table = aero::CoefficientTable::read_csv("table_retry_coefficients.csv");
+  ASSERT_EQ(table.rows().size(), 2u);
+  EXPECT_NEAR(table.rows()[0].CNa, 6.0, 1e-9);  // Mach 2 from alpha 0 and 2
+  EXPECT_NEAR(table.rows()[1].CNa, 9.0, 1e-9);
+  std::ifstream in("table_retry_coefficients.csv");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("# rerun after a divergence: Mach 3, alpha 5 deg at CFL 10"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("# FAILED, not in the table: Mach 2, alpha 5 deg"), std::string::npos)
+      << text;
 }
 
 TEST(CfdSweepTable, CoefficientModelReaderLoadsATableFromTheCommand) {

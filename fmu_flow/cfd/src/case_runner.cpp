@@ -139,6 +139,8 @@ CaseSetup read_case_setup(const Config& c) {
   s.time_steps = c.integer("time_steps", 0);
   s.sweep_mach = c.numbers("sweep_mach");
   s.sweep_alpha_deg = c.numbers("sweep_alpha");
+  s.sweep_retries = c.integer("sweep_retries", s.sweep_retries);
+  if (s.sweep_retries < 0) throw std::runtime_error("config: sweep_retries must be >= 0");
   c.check_all_used();
   return s;
 }

@@ -33,6 +33,8 @@ struct CaseSetup {
   int time_steps = 0;
   std::vector<double> sweep_mach;
   std::vector<double> sweep_alpha_deg;
+  int sweep_retries =
+      2;  ///< a point that diverges reruns from free stream at half the CFL, this often
 };
 
 /// Reads the keys documented in fmu_flow/cfd/README.md; refuses unknown keys.

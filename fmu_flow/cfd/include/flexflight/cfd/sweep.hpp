@@ -4,10 +4,12 @@
 // <output>_sweep.csv: one row per (Mach, alpha) with the force and moment coefficients in mesh
 // axes. <output>_coefficients.csv: the table of the Flow FMU's coefficient model
 // (ff::aero::CoefficientTable::read_csv; '#' comment lines, then the header
-// mach,CX0,CX2,CNa,Cma,Cmq,Clp,Cld,CNpa,Cmpa,xcp, Mach increasing), fitted over alpha per Mach
-// in the model's own form (body axes: x_B = -x, y_B = y, z_B = -z of the mesh; free stream along
-// +x at alpha = 0; so CX = CFx, CN = CFz, Cm = CMy):
-//   CX = CX0 + CX2 sin^2(alpha),  CN = CN0 + CNa sin(alpha),  Cm = Cm0 + Cma sin(alpha).
+// mach,CX0,CX2,CNa,Cma,CN2,Cm2,Cmq,Clp,Cld,CNpa,Cmpa,xcp, Mach increasing), fitted over alpha
+// per Mach by least squares in the model's own form (body axes: x_B = -x, y_B = y, z_B = -z of
+// the mesh; free stream along +x at alpha = 0; so CX = CFx, CN = CFz, Cm = CMy; s = sin(alpha)):
+//   CX = CX0 + CX2 s^2,  CN = CN0 + CNa s + CN2 s|s|,  Cm = Cm0 + Cma s + Cm2 s|s|.
+// CN2 and Cm2 (the model's large-yaw terms) are fitted only when the angles hold two values of
+// |s| besides 0 (e.g. 0, 2, 5 deg); with one (e.g. -2, 0, 2 deg) they are 0 and the fit is linear.
 // The moment reference length of Cm is ref_length (the model's d), about moment_center. A steady
 // sweep gives no rate derivatives: Cmq, Clp, Cld, CNpa, Cmpa and xcp are written as 0.
 #include <functional>
@@ -28,14 +30,19 @@ struct SweepPoint {
 struct ModelRow {
   double mach = 0.0;
   double cx0 = 0.0, cx2 = 0.0, cna = 0.0, cma = 0.0;
+  double cn2 = 0.0, cm2 = 0.0;  ///< large-yaw terms (0 unless two sizes of alpha besides 0)
 };
 
 /// Fits the model columns of one Mach number from its points (alpha in degrees in the points).
 /// Throws std::runtime_error unless the points hold at least two angles of attack; CX2 is 0 when
-/// they hold only one value of sin^2(alpha) (CX0 is then the mean).
+/// they hold only one value of sin^2(alpha) (CX0 is then the mean); CN2 and Cm2 as above.
 [[nodiscard]] ModelRow fit_model_row(double mach, const std::vector<SweepPoint>& points);
 
-/// Runs every (sweep_mach x sweep_alpha) point on one mesh, each from free stream.
+/// Runs every (sweep_mach x sweep_alpha) point on one mesh, each from free stream. A point that
+/// diverges (DivergedError) or reaches a non-physical state reruns from free stream at half the
+/// CFL, up to setup.sweep_retries times; one that still fails is left out, the others run and
+/// the tables are written from them (their comments name the reruns and the failures), and then
+/// a DivergedError (or NonPhysicalStateError) naming every failed point is thrown.
 std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log);
 /// The same with each point's case (setup with its Mach number, angle and output name
 /// <output>_M<mach>_a<alpha>) run by run_point, e.g. on a partitioned mesh; the tables are
