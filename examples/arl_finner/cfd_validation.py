@@ -4,7 +4,8 @@
 usage:
   cfd_validation.py table SWEEP_PREFIX STRIP_TABLE FIN_CANT OUT.csv
       the coefficient-model table from a flexflight-cfd sweep (<prefix>_coefficients.csv and
-      <prefix>_sweep.csv): CX0, CX2, CNa, Cma of the sweep's fit; Cld from the sweep's roll
+      <prefix>_sweep.csv): CX0, CX2, CNa, Cma, CN2, Cm2 of the sweep's fit (CN2, Cm2 are 0
+      unless the sweep has two sizes of alpha besides 0); Cld from the sweep's roll
       moment at alpha = 0 (Cl = -CMx in mesh axes, divided by the fin cant in rad); Cmq and
       Clp of the strip model's table (STRIP_TABLE, interpolated in Mach), which a steady sweep
       cannot give.
@@ -15,52 +16,17 @@ usage:
       frequency differs by more than TOLERANCE (relative, default 0.05).
 """
 import cmath
-import csv
 import math
+import os
 import sys
 
-
-def read_table(path):
-    rows = [r for r in csv.reader(open(path)) if r and not r[0].startswith("#")]
-    head = rows[0]
-    return [dict(zip(head, map(float, r))) for r in rows[1:]]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+from cfd_table import make_table, read_table  # noqa: E402  (scripts/cfd_table.py)
 
 
 def columns(path):
     rows = read_table(path)
     return {k: [r[k] for r in rows] for k in rows[0]}
-
-
-def interpolate(rows, mach, name):
-    if mach <= rows[0]["mach"]:
-        return rows[0].get(name, 0.0)
-    for a, b in zip(rows, rows[1:]):
-        if mach <= b["mach"]:
-            f = (mach - a["mach"]) / (b["mach"] - a["mach"])
-            return a.get(name, 0.0) + f * (b.get(name, 0.0) - a.get(name, 0.0))
-    return rows[-1].get(name, 0.0)
-
-
-def make_table(prefix, strip_path, cant, out):
-    fit = read_table(prefix + "_coefficients.csv")
-    sweep = read_table(prefix + "_sweep.csv")
-    strip = read_table(strip_path)
-    with open(out, "w") as f:
-        f.write(f"# ARL finner: CX0, CX2, CNa, Cma from the CFD sweep {prefix}_coefficients.csv;\n"
-                f"# Cld = Cl(alpha = 0) / fin_cant ({cant} rad) from {prefix}_sweep.csv;\n"
-                f"# Cmq, Clp from the strip model's table {strip_path}\n")
-        f.write("mach,CX0,CX2,CNa,Cma,Cmq,Clp,Cld\n")
-        for r in fit:
-            m = r["mach"]
-            cl = [-p["CMx"] for p in sweep if p["mach"] == m and p["alpha_deg"] == 0.0]
-            cld = cl[0] / cant if cl else 0.0
-            f.write(f"{m!r},{r['CX0']!r},{r['CX2']!r},{r['CNa']!r},{r['Cma']!r},"
-                    f"{interpolate(strip, m, 'Cmq')!r},{interpolate(strip, m, 'Clp')!r},"
-                    f"{cld!r}\n")
-            print(f"Mach {m}: CX0 {r['CX0']:.4f} CX2 {r['CX2']:.3f} CNa {r['CNa']:.3f} "
-                  f"Cma {r['Cma']:.3f} Cld {cld:.3f} (CFD); Cmq "
-                  f"{interpolate(strip, m, 'Cmq'):.1f} Clp {interpolate(strip, m, 'Clp'):.2f} "
-                  f"(strip)")
 
 
 def solve(a, b):
