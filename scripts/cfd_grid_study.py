@@ -64,6 +64,30 @@ def steadiness(rows, window):
     return out
 
 
+def parse_geo_set(items):
+    """--geo-set NAME=NUMBER items as (name, value) pairs; ValueError names a bad one."""
+    out = []
+    for kv in items:
+        k, _, v = (t.strip() for t in kv.partition("="))
+        try:
+            float(v)
+        except ValueError:
+            raise ValueError(f"--geo-set {kv}: expected NAME=NUMBER") from None
+        if not k:
+            raise ValueError(f"--geo-set {kv}: expected NAME=NUMBER")
+        out.append((k, v))
+    return out
+
+
+def make_mesh(gmsh, geo, s, geo_set, msh, threads=1):
+    """gmsh meshes `geo` at size scale s (and the geo_set numbers) into msh; False on failure
+    (the log is msh + '.log')."""
+    cmd = [gmsh, "-3", os.path.abspath(geo), "-setnumber", "s", f"{s:g}",
+           *[a for k, v in geo_set for a in ("-setnumber", k, v)], "-format", "msh41", "-bin",
+           "-nt", str(threads), "-o", msh]
+    return run(cmd, msh + ".log") == 0 and os.path.exists(msh)
+
+
 def run(cmd, log_path):
     with open(log_path, "w") as log:
         result = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT)
@@ -108,17 +132,10 @@ def main():
         if not os.path.exists(path):
             fail(f"{path}: no such file")
     os.makedirs(args.out, exist_ok=True)
-    geo_set = []  # (name, value) for gmsh's -setnumber
-    for kv in args.geo_set:
-        k, _, v = (t.strip() for t in kv.partition("="))
-        try:
-            float(v)
-        except ValueError:
-            fail(f"--geo-set {kv}: expected NAME=NUMBER")
-        if not k:
-            fail(f"--geo-set {kv}: expected NAME=NUMBER")
-        geo_set.append((k, v))
-    geo_numbers = [a for k, v in geo_set for a in ("-setnumber", k, v)]
+    try:
+        geo_set = parse_geo_set(args.geo_set)  # (name, value) for gmsh's -setnumber
+    except ValueError as e:
+        fail(str(e))
     name = args.name or (os.path.splitext(os.path.basename(args.geo))[0] +
                          "".join(f"_{k}{v}" for k, v in geo_set))
     with open(args.case) as f:
@@ -128,13 +145,9 @@ def main():
     per_mesh = []
     for s in scales:
         msh = os.path.join(args.out, f"{name}_s{s:g}.msh")
-        if not os.path.exists(msh):
-            log = msh + ".log"
-            cmd = [args.gmsh, "-3", os.path.abspath(args.geo), "-setnumber", "s", f"{s:g}",
-                   *geo_numbers, "-format", "msh41", "-bin", "-nt", str(args.gmsh_threads),
-                   "-o", msh]
-            if run(cmd, log) != 0 or not os.path.exists(msh):
-                fail(f"gmsh failed for s = {s:g}: see {log}", 1)
+        if not os.path.exists(msh) and not make_mesh(args.gmsh, args.geo, s, geo_set, msh,
+                                                     args.gmsh_threads):
+            fail(f"gmsh failed for s = {s:g}: see {msh}.log", 1)
         mesh_row = {"mesh": f"s{s:g}"}
         for a in alphas:
             tag = f"{name}_s{s:g}_a{a:g}"

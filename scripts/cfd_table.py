@@ -40,6 +40,8 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from cfd_grid_study import make_mesh, parse_geo_set  # noqa: E402  (the same folder)
 
 
 def fail(message, code=2):
@@ -134,24 +136,14 @@ def run_sweep(args):
         if not os.path.exists(path):
             fail(f"{path}: no such file")
     os.makedirs(args.out, exist_ok=True)
-    geo_numbers = []
-    for kv in args.geo_set:
-        k, _, v = (t.strip() for t in kv.partition("="))
-        try:
-            float(v)
-        except ValueError:
-            fail(f"--geo-set {kv}: expected NAME=NUMBER")
-        geo_numbers += ["-setnumber", k, v]
+    try:
+        geo_set = parse_geo_set(args.geo_set)
+    except ValueError as e:
+        fail(str(e))
     name = args.name or os.path.splitext(os.path.basename(args.geo))[0]
     msh = os.path.join(args.out, f"{name}_s{args.scale:g}.msh")
-    if not os.path.exists(msh):
-        log = msh + ".log"
-        cmd = [args.gmsh, "-3", os.path.abspath(args.geo), "-setnumber", "s", f"{args.scale:g}",
-               *geo_numbers, "-format", "msh41", "-bin", "-nt", "1", "-o", msh]
-        with open(log, "w") as f:
-            code = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT).returncode
-        if code != 0 or not os.path.exists(msh):
-            fail(f"gmsh failed for s = {args.scale:g}: see {log}", 1)
+    if not os.path.exists(msh) and not make_mesh(args.gmsh, args.geo, args.scale, geo_set, msh):
+        fail(f"gmsh failed for s = {args.scale:g}: see {msh}.log", 1)
     cfg = os.path.join(args.out, "sweep.cfg")
     with open(args.case) as f:
         template = f.read()
