@@ -262,6 +262,34 @@ TEST(CfdSweep, FitsTheCoefficientModelColumns) {
   EXPECT_NEAR(row.cm2, 6.0, 1e-9);
 }
 
+TEST(CfdSweep, SlopesFitTheRelativeNormalForceOverTheNonzeroAngles) {
+  // Not in the model's form (a cubic term), with an asymmetry CN0 at alpha = 0: the fit is the
+  // least-squares line of y = (CN - CN0)/s against |s| over 2, 5 and 10 deg, written out here.
+  std::vector<SweepPoint> pts;
+  std::vector<double> x, y;
+  for (double a : {0.0, 2.0, 5.0, 10.0}) {
+    SweepPoint p;
+    p.mach = 3.0;
+    p.alpha_deg = a;
+    const double s = std::sin(a * std::numbers::pi / 180.0);
+    const double cn = 0.01 + 8.0 * s + 60.0 * s * s * s;
+    p.result.forces.cf = Vec3(0.25, 0.0, cn);
+    p.result.forces.cm = Vec3(0.0, 0.002 - 13.0 * s, 0.0);
+    pts.push_back(p);
+    if (a != 0.0) x.push_back(s), y.push_back((cn - 0.01) / s);
+  }
+  const double mx = (x[0] + x[1] + x[2]) / 3, my = (y[0] + y[1] + y[2]) / 3;
+  double sxy = 0, sxx = 0;
+  for (int i = 0; i < 3; ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+  const ModelRow row = fit_model_row(3.0, pts);
+  EXPECT_NEAR(row.cn2, sxy / sxx, 1e-9);
+  EXPECT_NEAR(row.cna, my - sxy / sxx * mx, 1e-9);
+  EXPECT_NEAR(row.cma, -13.0, 1e-9);  // Cm0 = 0.002 removed, no s|s| part
+  EXPECT_NEAR(row.cm2, 0.0, 1e-9);
+  // The smallest angle keeps its slope: CN/s at 2 deg within 1.5 %.
+  EXPECT_NEAR((row.cna + row.cn2 * x[0]) / y[0], 1.0, 0.015);
+}
+
 TEST(CfdSweep, SymmetricAnglesGiveALinearFit) {
   // -2, 0, 2 deg: one size of alpha, so s and s|s| are not separable and CN2 = Cm2 = 0; the
   // slope is the least-squares line's.

@@ -46,6 +46,25 @@ TEST(CfdSweepTable, CoefficientModelReaderLoadsTheFittedTable) {
     EXPECT_NEAR(r.Cm2, 4.0, 1e-8);
     EXPECT_EQ(r.Cmq, 0.0);
   }
+  // The sweep table reads back (as flexflight-cfd --refit does), and a bad row names its line.
+  const std::vector<SweepPoint> back = read_sweep_table("table_known_sweep.csv");
+  ASSERT_EQ(back.size(), pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_EQ(back[i].mach, pts[i].mach);
+    EXPECT_EQ(back[i].alpha_deg, pts[i].alpha_deg);
+    EXPECT_NEAR(back[i].result.forces.cf[2], pts[i].result.forces.cf[2], 1e-9);
+    EXPECT_NEAR(back[i].result.forces.cm[1], pts[i].result.forces.cm[1], 1e-9);
+  }
+  std::ofstream("table_bad_sweep.csv")
+      << "mach,alpha_deg,iterations,orders,converged,CD,CL,CFx,CFy,CFz,CMx,CMy,CMz\n"
+         "3,0,10,6,1,0.3,0,0.3,0,0,0,0,0\n3,2,10,6,1,0.3,0.1,0.3,0,x,0,0,0\n";
+  try {
+    (void)read_sweep_table("table_bad_sweep.csv");
+    FAIL() << "a malformed row must throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("table_bad_sweep.csv:3: CFz 'x'"), std::string::npos)
+        << e.what();
+  }
   // One angle per Mach number: no model table.
   std::vector<SweepPoint> one{pts[0], pts[3]};
   EXPECT_FALSE(write_sweep_tables("table_one", one));
@@ -112,6 +131,20 @@ TEST(CfdSweepTable, CoefficientModelReaderLoadsATableFromTheCommand) {
   for (const auto& r : table.rows()) {
     EXPECT_GT(r.CX0, 0.0) << "drag along +x of the mesh is the model's positive CX";
     EXPECT_TRUE(std::isfinite(r.CNa) && std::isfinite(r.Cma));
+  }
+  // --refit fits the same table again from the sweep's points alone.
+  const std::string refit =
+      '"' + test::env("FF_CFD_EXE") + "\" --refit sweep_table_sweep.csv > sweep_refit.log 2>&1";
+  ASSERT_EQ(std::system(refit.c_str()), 0);
+  const auto again = aero::CoefficientTable::read_csv("sweep_table_coefficients.csv");
+  ASSERT_EQ(again.rows().size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    // (the 2-degree slice gives CN ~ 1e-6: its 10 printed digits round at 1e-16)
+    EXPECT_NEAR(again.rows()[i].CNa, table.rows()[i].CNa,
+                1e-12 + 1e-6 * std::abs(table.rows()[i].CNa));
+    EXPECT_NEAR(again.rows()[i].Cma, table.rows()[i].Cma,
+                1e-12 + 1e-6 * std::abs(table.rows()[i].Cma));
+    EXPECT_NEAR(again.rows()[i].CX0, table.rows()[i].CX0, 1e-9 * std::abs(table.rows()[i].CX0));
   }
 }
 

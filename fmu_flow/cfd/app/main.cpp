@@ -2,6 +2,7 @@
 // ranks, a steady case on a partitioned mesh (distributed_case.hpp); with --serve <socket>, the
 // CFD job of a Flow FMU with cfd_ranks > 1 (serve.hpp).
 #include <CLI/CLI.hpp>
+#include <fstream>
 #include <iostream>
 #include <ostream>
 
@@ -50,6 +51,25 @@ int run_distributed(int& argc, char**& argv, const std::string& config_path,
   return 0;
 }
 
+// --refit: the coefficient table of a sweep fitted anew from its _sweep.csv.
+void refit_sweep(const std::string& sweep_csv) {
+  const std::string suffix = "_sweep.csv";
+  if (sweep_csv.size() <= suffix.size() ||
+      sweep_csv.compare(sweep_csv.size() - suffix.size(), suffix.size(), suffix) != 0)
+    throw std::runtime_error(sweep_csv + ": expected a <prefix>_sweep.csv file");
+  const std::string prefix = sweep_csv.substr(0, sweep_csv.size() - suffix.size());
+  const std::vector<ff::cfd::SweepPoint> points = ff::cfd::read_sweep_table(sweep_csv);
+  std::vector<std::string> comments;
+  std::ifstream old(prefix + "_coefficients.csv");
+  for (std::string line; std::getline(old, line);)
+    if (line.rfind("# ", 0) == 0 && line.find("by flexflight-cfd --refit") == std::string::npos)
+      comments.push_back(line.substr(2));
+  comments.push_back("refitted from " + sweep_csv + " by flexflight-cfd --refit");
+  if (!ff::cfd::write_sweep_tables(prefix, points, comments))
+    throw std::runtime_error(sweep_csv + ": fewer than two angles of attack per Mach number");
+  std::cout << "wrote " << prefix << "_coefficients.csv from " << points.size() << " points\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -64,6 +84,14 @@ int main(int argc, char** argv) {
                                "serve a Flow FMU over this Unix socket (under mpirun; "
                                "fmu_flow/README.md, cfd_ranks)");
   config->excludes(serve);
+  std::string refit;
+  auto* refit_option =
+      app.add_option("--refit", refit,
+                     "refit <prefix>_coefficients.csv from a sweep's <prefix>_sweep.csv (no "
+                     "solving; the old table's comment lines are kept)")
+          ->check(CLI::ExistingFile);
+  refit_option->excludes(config);
+  refit_option->excludes(serve);
   app.add_option("-s,--set", overrides, "override a key: key=value (repeatable)");
   app.add_option("-t,--threads", threads,
                  "threads (overrides the case file; per rank under mpirun)");
@@ -75,6 +103,15 @@ int main(int argc, char** argv) {
       std::cerr << "flexflight-cfd --serve: " << e.what() << '\n';
       return 1;
     }
+  }
+  if (!refit.empty()) {
+    try {
+      refit_sweep(refit);
+    } catch (const std::exception& e) {
+      std::cerr << "flexflight-cfd --refit: " << e.what() << '\n';
+      return 1;
+    }
+    return 0;
   }
   if (config_path.empty()) {
     std::cerr << "flexflight-cfd: a case file (config) or --serve <socket> is required\n";

@@ -21,13 +21,25 @@ Eigen::Vector2d fit_line(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
   return a.colPivHouseholderQr().solve(y);
 }
 
-/// Least-squares y = a + b s + c s|s| (the model's normal force and moment, odd in alpha).
-Eigen::Vector3d fit_odd_quadratic(const Eigen::VectorXd& s, const Eigen::VectorXd& y) {
-  Eigen::MatrixXd a(s.size(), 3);
-  a.col(0).setOnes();
-  a.col(1) = s;
-  a.col(2) = s.cwiseProduct(s.cwiseAbs());
-  return a.colPivHouseholderQr().solve(y);
+/// (a, b) of the model's C = C0 + a s + b s|s| (normal force, moment; s = sin alpha): C0 is C at
+/// alpha = 0 when the points have it (the mesh's asymmetry), else the intercept of the
+/// least-squares line; then (C - C0)/s = a + b|s| by least squares over the nonzero angles, so
+/// that every angle's relative error counts alike and the small angles keep the slope a (a fit
+/// of C itself would trade them for the largest). One size of |s|: b = 0, a the mean.
+Eigen::Vector2d fit_slope(const Eigen::VectorXd& s, const Eigen::VectorXd& c, bool two_sizes) {
+  double c0 = 0.0;
+  int zeros = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i)
+    if (s(i) == 0.0) c0 += c(i), ++zeros;
+  c0 = zeros > 0 ? c0 / zeros : fit_line(s, c)[0];
+  Eigen::VectorXd x(s.size() - zeros), y(s.size() - zeros);
+  for (Eigen::Index i = 0, k = 0; i < s.size(); ++i)
+    if (s(i) != 0.0) {
+      x(k) = std::abs(s(i));
+      y(k++) = (c(i) - c0) / s(i);
+    }
+  if (!two_sizes) return {y.mean(), 0.0};
+  return fit_line(x, y);
 }
 
 /// Writes the sweep's tables, naming the points rerun at a lower CFL and those that failed.
@@ -71,16 +83,12 @@ ModelRow fit_model_row(double mach, const std::vector<SweepPoint>& points) {
     row.cx0 = cx.mean();
     row.cx2 = 0.0;
   }
-  if (magnitudes.size() >= 2) {  // two sizes of incidence: the sin|sin| terms are separable
-    const Eigen::Vector3d fn = fit_odd_quadratic(s, cn), fm = fit_odd_quadratic(s, cm);
-    row.cna = fn[1];
-    row.cn2 = fn[2];
-    row.cma = fm[1];
-    row.cm2 = fm[2];
-  } else {
-    row.cna = fit_line(s, cn)[1];
-    row.cma = fit_line(s, cm)[1];
-  }
+  const bool two_sizes = magnitudes.size() >= 2;  // then the s|s| terms are separable
+  const Eigen::Vector2d fn = fit_slope(s, cn, two_sizes), fm = fit_slope(s, cm, two_sizes);
+  row.cna = fn[0];
+  row.cn2 = fn[1];
+  row.cma = fm[0];
+  row.cm2 = fm[1];
   return row;
 }
 
@@ -212,6 +220,59 @@ bool write_sweep_tables(const std::string& output, const std::vector<SweepPoint>
           << ',' << r.cm2 << ",0,0,0,0,0,0\n";
   if (!model) throw std::runtime_error("cannot write " + output + "_coefficients.csv");
   return true;
+}
+
+std::vector<SweepPoint> read_sweep_table(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  const std::vector<std::string> columns{"mach", "alpha_deg", "iterations", "orders", "converged",
+                                         "CD",   "CL",        "CFx",        "CFy",    "CFz",
+                                         "CMx",  "CMy",       "CMz"};
+  std::vector<SweepPoint> points;
+  std::string line;
+  bool header = false;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::istringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    if (!header) {
+      if (fields != columns)
+        throw std::runtime_error(where +
+                                 "expected the header of a sweep table (mach,alpha_deg,...)");
+      header = true;
+      continue;
+    }
+    if (fields.size() != columns.size())
+      throw std::runtime_error(where + "expected " + std::to_string(columns.size()) + " fields");
+    std::vector<double> v;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      std::size_t used = 0;
+      double x = 0.0;
+      try {
+        x = std::stod(fields[k], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != fields[k].size() || fields[k].empty())
+        throw std::runtime_error(where + columns[k] + " '" + fields[k] + "' is not a number");
+      v.push_back(x);
+    }
+    SweepPoint p;
+    p.mach = v[0];
+    p.alpha_deg = v[1];
+    p.result.steady.iterations = static_cast<int>(v[2]);
+    p.result.steady.orders_dropped = v[3];
+    p.result.steady.converged = v[4] != 0.0;
+    p.result.forces.cd = v[5];
+    p.result.forces.cl = v[6];
+    p.result.forces.cf = Vec3(v[7], v[8], v[9]);
+    p.result.forces.cm = Vec3(v[10], v[11], v[12]);
+    points.push_back(p);
+  }
+  if (points.empty()) throw std::runtime_error(path + ": no sweep points");
+  return points;
 }
 
 }  // namespace ff::cfd

@@ -8,8 +8,11 @@
 // per Mach by least squares in the model's own form (body axes: x_B = -x, y_B = y, z_B = -z of
 // the mesh; free stream along +x at alpha = 0; so CX = CFx, CN = CFz, Cm = CMy; s = sin(alpha)):
 //   CX = CX0 + CX2 s^2,  CN = CN0 + CNa s + CN2 s|s|,  Cm = Cm0 + Cma s + Cm2 s|s|.
-// CN2 and Cm2 (the model's large-yaw terms) are fitted only when the angles hold two values of
-// |s| besides 0 (e.g. 0, 2, 5 deg); with one (e.g. -2, 0, 2 deg) they are 0 and the fit is linear.
+// CN0 (Cm0) is the value at alpha = 0 when the sweep has it (the mesh's asymmetry), and the
+// slopes are fitted to (CN - CN0)/s = CNa + CN2 |s| over the nonzero angles, each angle's
+// relative error weighted alike. CN2 and Cm2 (the model's large-yaw terms) are fitted only when
+// the angles hold two values of |s| besides 0 (e.g. 0, 2, 5 deg); with one (e.g. -2, 0, 2 deg)
+// they are 0 and CNa is the mean of (CN - CN0)/s.
 // The moment reference length of Cm is ref_length (the model's d), about moment_center. A steady
 // sweep gives no rate derivatives: Cmq, Clp, Cld, CNpa, Cmpa and xcp are written as 0.
 #include <functional>
@@ -50,6 +53,10 @@ std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log);
 std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log,
                                   const std::function<CaseResult(const CaseSetup&)>& run_point,
                                   bool write_tables);
+
+/// The points of a <output>_sweep.csv (as write_sweep_tables writes it; '#' lines skipped).
+/// Throws std::runtime_error naming the file and line of a malformed row.
+[[nodiscard]] std::vector<SweepPoint> read_sweep_table(const std::string& path);
 
 /// Writes <output>_sweep.csv and, when every Mach number has two angles or more,
 /// <output>_coefficients.csv (returns false when it did not), with `comments` as '#' lines.
