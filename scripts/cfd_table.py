@@ -29,8 +29,9 @@ Usage:
 The case file holds the reference area and length and the solver keys (CFL, iterations); the
 sweep, mesh, moment centre, output and sea-level free stream (ISA: 101325 Pa, 288.15 K, unless
 --set) are added. Writes in --out: <name>_s<scale>.msh (kept and reused), sweep.cfg, sweep.log,
-the sweep's tables, convergence.csv and <name>_cfd_coefficients.csv. Exit codes: 0 done, 1 a
-run failed (its log named), 2 bad input.
+the sweep's tables, convergence.csv and <name>_cfd_coefficients.csv; --reuse takes a finished
+sweep there and fits its table again (flexflight-cfd --refit). Exit codes: 0 done, 1 a run
+failed (its log named), 2 bad input.
 """
 
 import argparse
@@ -87,8 +88,9 @@ def make_table(prefix, strip_path, cant, out, comments=()):
         for c in comments:
             f.write(f"# {c}\n")
         f.writelines(notes)
-        f.write(f"# CX0, CX2, CNa, Cma, CN2, Cm2: the sweep's fit ({prefix}_coefficients.csv);\n"
-                f"# Cld = Cl(alpha = 0) / cant ({cant} rad; 0: none) from {prefix}_sweep.csv;\n"
+        name = os.path.basename(prefix)
+        f.write(f"# CX0, CX2, CNa, Cma, CN2, Cm2: the sweep's fit ({name}_coefficients.csv);\n"
+                f"# Cld = Cl(alpha = 0) / cant ({cant} rad; 0: none) from {name}_sweep.csv;\n"
                 f"# Cmq, Clp: the strip model's table {os.path.basename(strip_path)}\n")
         f.write("mach,CX0,CX2,CNa,Cma,CN2,Cm2,Cmq,Clp,Cld\n")
         for r in fit:
@@ -158,10 +160,18 @@ def run_sweep(args):
             k, _, v = kv.partition("=")
             f.write(f"{k.strip()} = {v.strip()}\n")
     log = os.path.join(args.out, "sweep.log")
-    with open(log, "w") as f:
-        code = subprocess.run([os.path.abspath(args.cfd), "sweep.cfg", "--threads",
-                               str(args.threads)], stdout=f, stderr=subprocess.STDOUT,
+    done = False
+    if args.reuse and os.path.exists(os.path.join(args.out, "sweep_sweep.csv")):
+        with open(log) as f:
+            done = any(line.startswith("wrote ") for line in f)
+    if done:  # the sweep's points as they are, the table fitted again (no solving)
+        code = subprocess.run([os.path.abspath(args.cfd), "--refit", "sweep_sweep.csv"],
                               cwd=args.out).returncode
+    else:
+        with open(log, "w") as f:
+            code = subprocess.run([os.path.abspath(args.cfd), "sweep.cfg", "--threads",
+                                   str(args.threads)], stdout=f, stderr=subprocess.STDOUT,
+                                  cwd=args.out).returncode
     prefix = os.path.join(args.out, "sweep")
     # Exit codes 2 and 3: some points failed after their reruns; the others' tables were written
     # (their comments name the failures), so the table is made and the run then fails.
@@ -227,6 +237,9 @@ def main():
     ap.add_argument("--set", action="append", default=[], help="extra case key=value")
     ap.add_argument("--geo-set", action="append", default=[], metavar="NAME=VALUE",
                     help="a number for gmsh (-setnumber NAME VALUE)")
+    ap.add_argument("--reuse", action="store_true",
+                    help="take a finished sweep in --out as it is and fit its table again "
+                         "(flexflight-cfd --refit) instead of solving")
     run_sweep(ap.parse_args())
 
 

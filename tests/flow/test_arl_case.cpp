@@ -9,7 +9,8 @@
 // coefficient regime), the pitch/yaw epicyclic motion against McCoy's linear
 // theory with the shipped coefficients at the mean flight condition (the run
 // has gravity and Mach-dependent coefficients, so the tolerances are wider
-// than the clean linear-theory test's).
+// than the clean linear-theory test's), with the strip model's table and with
+// the CFD sweep's table (arl_finner_cfd_coefficients.csv).
 #include "csv_columns.hpp"
 #include "fmu_testing.hpp"
 
@@ -79,12 +80,12 @@ const ArlRun& run() {
 }
 
 // Small yaw: body axis 0.22 deg off the velocity, transverse rates 3 and -2 rad/s.
+const std::string small_yaw_settings =
+    "--set body.v_I0[1]=1020.88 --set body.v_I0[2]=0 --set body.v_I0[3]=0 "
+    "--set body.euler0[1]=0.0017453 --set body.euler0[2]=0.0034907 --set body.euler0[3]=0 "
+    "--set body.omega_B0[1]=2500 --set body.omega_B0[2]=3 --set body.omega_B0[3]=-2";
 const ArlRun& small_yaw_run() {
-  static const ArlRun r =
-      fly("arl_finner_small_yaw",
-          "--set body.v_I0[1]=1020.88 --set body.v_I0[2]=0 --set body.v_I0[3]=0 "
-          "--set body.euler0[1]=0.0017453 --set body.euler0[2]=0.0034907 --set body.euler0[3]=0 "
-          "--set body.omega_B0[1]=2500 --set body.omega_B0[2]=3 --set body.omega_B0[3]=-2");
+  static const ArlRun r = fly("arl_finner_small_yaw", small_yaw_settings);
   return r;
 }
 
@@ -257,8 +258,9 @@ TEST(ArlCase, LargestYawMatchesTheEpicyclicArmsOfTheInitialState) {
   EXPECT_GT(largest_total * 180 / std::numbers::pi, 2.0);  // "several degrees"
 }
 
-TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
-  const ArlRun& r = small_yaw_run();
+// The small-yaw flight's epicyclic frequencies and damping against McCoy's linear theory with
+// the coefficients of `table` (a file of the Flow FMU's resources) at the flight's mean Mach.
+void expect_linear_theory(const ArlRun& r, const std::string& table) {
   // Complex yaw against arc length, resampled on a uniform grid.
   std::vector<double> s;
   std::vector<Complex> xi;
@@ -302,8 +304,7 @@ TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
 
   // McCoy's linear theory (as in test_linear_theory.cpp) at the mean condition.
   const auto c = ff::aero::CoefficientTable::read_csv(
-                     ff::master::ImportedFmu(ff::testing::fmu_path("Flow")).resources() /
-                     "arl_finner_coefficients.csv")
+                     ff::master::ImportedFmu(ff::testing::fmu_path("Flow")).resources() / table)
                      .at(mach);
   const double S = 0.25 * std::numbers::pi * d * d, rs = rho * S / (2 * mass);
   const double P = Ixx * p / (Iyy * V), M = rho * S * d * c.Cma / (2 * Iyy);
@@ -324,6 +325,19 @@ TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
     EXPECT_NEAR(roots[i].imag() / theory[i].imag(), 1.0, 0.03);
     EXPECT_NEAR(roots[i].real() / theory[i].real(), 1.0, 0.15);
   }
+}
+
+TEST(ArlCase, SmallYawEpicyclicMotionFollowsLinearTheory) {
+  expect_linear_theory(small_yaw_run(), "arl_finner_coefficients.csv");
+}
+
+// The shipped table of the CFD sweep (fmu_flow/resources/arl_finner_cfd_coefficients.csv, in
+// Flow.fmu): the same small-yaw flight flown with it, selected by its resource name.
+TEST(ArlCase, SmallYawFlightWithTheCfdTableFollowsLinearTheory) {
+  const std::string table = "arl_finner_cfd_coefficients.csv";
+  const ArlRun r = fly("arl_finner_small_yaw_cfd_table",
+                       small_yaw_settings + " --set flow.coefficients_file=" + table);
+  expect_linear_theory(r, table);
 }
 
 }  // namespace
