@@ -20,12 +20,13 @@ endif()
 if(TARGET flexible_missile_flexible_ssp AND TARGET flexflight)
   ff_add_gtest(aeroelastic_flexible_missile
     SOURCES test_flexible_missile.cpp
-    LIBRARIES ff_test_support
+    LIBRARIES ff_test_support ff_aero
     LABELS validation TIMEOUT 120
     ENVIRONMENT "FF_FLEXFLIGHT=$<TARGET_FILE:flexflight>"
                 "FF_SSP_RIGID=$<TARGET_PROPERTY:flexible_missile_rigid_ssp,FF_SSP_FILE>"
                 "FF_SSP_FLEXIBLE=$<TARGET_PROPERTY:flexible_missile_flexible_ssp,FF_SSP_FILE>"
-                "FF_SSP_RIGID_BW=$<TARGET_PROPERTY:flexible_missile_rigid_bw_ssp,FF_SSP_FILE>")
+                "FF_SSP_RIGID_BW=$<TARGET_PROPERTY:flexible_missile_rigid_bw_ssp,FF_SSP_FILE>"
+                "FF_AIM7_CFD_TABLE=${PROJECT_SOURCE_DIR}/fmu_flow/resources/aim7_cfd_coefficients.csv")
   add_dependencies(aeroelastic_flexible_missile flexible_missile_rigid_ssp
     flexible_missile_flexible_ssp flexible_missile_rigid_bw_ssp flexflight)
 endif()

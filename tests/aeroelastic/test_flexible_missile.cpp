@@ -19,8 +19,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <flexflight/aero/coefficient_table.hpp>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -52,11 +54,12 @@ struct Run {
   }
 };
 
-Run run_case(const std::string& name, const std::string& ssp) {
+Run run_case(const std::string& name, const std::string& ssp, const std::string& settings = "") {
   Run r;
   const std::string csv = "flexible_missile_" + name + ".csv";
   const std::string cmd = "'" + env("FF_FLEXFLIGHT") + "' run '" + ssp +
-                          "' --no-progress --every 5 -o " + csv + " > " + csv + ".log 2>&1";
+                          "' --no-progress --every 5 " + settings + " -o " + csv + " > " + csv +
+                          ".log 2>&1";
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = std::system(cmd.c_str());
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -122,6 +125,36 @@ TEST(FlexibleMissile, SteadyStatesAgree) {
   const double u = c.rigid.mean_after("body.v_B[1]", tail);
   EXPECT_NEAR(c.flexible.mean_after("body.v_B[1]", tail), u, 1e-3 * u);
   EXPECT_NEAR(c.bw.mean_after("body.v_B[1]", tail), u, 1e-3 * u);
+}
+
+// The rigid system flown with the CFD sweep's shipped table (examples/flexible_missile/README.md,
+// "Coefficient table from the CFD"): its pitch period against the table's own pitch stiffness,
+// 2 pi sqrt(Iyy / -M_alpha), M_alpha = qbar S d (Cma + Cm2 |sin alpha_t|) at the flight's mean
+// dynamic pressure, Mach and total angle of attack over the first 2 s.
+TEST(FlexibleMissile, RigidPeriodWithTheCfdTableFollowsItsPitchStiffness) {
+  const ::Run r = run_case("rigid_cfd_table", env("FF_SSP_RIGID"),
+                         "--set flow.model=coefficients "
+                         "--set flow.coefficients_file=aim7_cfd_coefficients.csv");
+  ASSERT_GE(r.crossings.size(), 4u);
+  const auto& t = r.c.at("time");
+  double qbar = 0.0, mach = 0.0, sin_alpha = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < t.size() && t[i] <= 2.0; ++i, ++n) {
+    qbar += r.c.at("flow.qbar")[i];
+    mach += r.c.at("flow.mach")[i];
+    sin_alpha += std::abs(std::sin(r.c.at("flow.alpha_total")[i]));
+  }
+  qbar /= static_cast<double>(n), mach /= static_cast<double>(n);
+  sin_alpha /= static_cast<double>(n);
+  const auto c = ff::aero::CoefficientTable::read_csv(env("FF_AIM7_CFD_TABLE")).at(mach);
+  const double d = 0.203, S = 0.25 * std::numbers::pi * d * d, Iyy = 351.0;
+  const double m_alpha = qbar * S * d * (c.Cma + c.Cm2 * sin_alpha);
+  const double theory = 2.0 * std::numbers::pi * std::sqrt(Iyy / -m_alpha);
+  std::printf(
+      "rigid with the CFD table: period %.6f s, pitch stiffness %.6f s (%+.2f %%); mean "
+      "Mach %.3f, qbar %.0f Pa, Cma %.3f, Cm2 %.2f\n",
+      r.period(), theory, 100.0 * (r.period() / theory - 1.0), mach, qbar, c.Cma, c.Cm2);
+  EXPECT_NEAR(r.period() / theory, 1.0, 0.03);
 }
 
 }  // namespace
