@@ -10,7 +10,7 @@
 #   scripts/setup.sh bench      the benchmarks (bench/*/bench_*), minutes
 #   scripts/setup.sh cfd-bench  the CFD benchmark against OpenFOAM's rhoCentralFoam, up to an hour
 #   scripts/setup.sh cfd-study  CFD grid-convergence studies (sting body, ARL finner, AIM-7), out/cfd_study/
-#   scripts/setup.sh cfd-tables the ARL and AIM-7 coefficient tables from CFD sweeps, out/cfd_tables/ (~1 h)
+#   scripts/setup.sh cfd-tables the ARL and AIM-7 coefficient tables from CFD sweeps, out/cfd_tables/ (~55 min)
 #   scripts/setup.sh lint       clang-format and clang-tidy (house style, CONTRIBUTING.md) on the whole tree
 #   scripts/setup.sh validate   every validation case through the Python module: out/validation/index.html
 #   scripts/setup.sh fuzz       random fmi2 call sequences per shipped FMU (FF_FUZZ_SEQUENCES, 1e5)
