@@ -48,7 +48,7 @@ TEST(CfdCommand, SweepWritesTheCoefficientTable) {
   }
   std::getline(in, row1);
   std::getline(in, row2);
-  EXPECT_EQ(header, "mach,CX0,CX2,CNa,Cma,Cmq,Clp,Cld,CNpa,Cmpa,xcp");
+  EXPECT_EQ(header, "mach,CX0,CX2,CNa,Cma,CN2,Cm2,Cmq,Clp,Cld,CNpa,Cmpa,xcp");
   EXPECT_EQ(row1.rfind("2.5,", 0), 0u);
   EXPECT_EQ(row2.rfind("3,", 0), 0u);
   EXPECT_EQ(first_line("cmd_sweep_sweep.csv").rfind("mach,alpha_deg", 0), 0u);
