@@ -168,6 +168,9 @@ def run_sweep(args):
         code = subprocess.run([os.path.abspath(args.cfd), "--refit", "sweep_sweep.csv"],
                               cwd=args.out).returncode
     else:
+        for old in ("sweep_sweep.csv", "sweep_coefficients.csv"):  # no stale table if it fails
+            if os.path.exists(os.path.join(args.out, old)):
+                os.remove(os.path.join(args.out, old))
         with open(log, "w") as f:
             code = subprocess.run([os.path.abspath(args.cfd), "sweep.cfg", "--threads",
                                    str(args.threads)], stdout=f, stderr=subprocess.STDOUT,
