@@ -34,7 +34,7 @@ using ff::aeroelastic_test::Columns;
 using ff::aeroelastic_test::env;
 using ff::aeroelastic_test::read_csv;
 
-struct Run {
+struct Flight {
   Columns c;
   double wall = 0.0;
   std::vector<double> crossings;  // upward zero crossings of alpha - alpha_steady [s]
@@ -54,8 +54,8 @@ struct Run {
   }
 };
 
-Run run_case(const std::string& name, const std::string& ssp, const std::string& settings = "") {
-  Run r;
+Flight run_case(const std::string& name, const std::string& ssp, const std::string& settings = "") {
+  Flight r;
   const std::string csv = "flexible_missile_" + name + ".csv";
   const std::string cmd = "'" + env("FF_FLEXFLIGHT") + "' run '" + ssp +
                           "' --no-progress --every 5 " + settings + " -o " + csv + " > " + csv +
@@ -76,7 +76,7 @@ Run run_case(const std::string& name, const std::string& ssp, const std::string&
 }
 
 struct Cases {
-  Run rigid, flexible, bw;
+  Flight rigid, flexible, bw;
 };
 
 const Cases& cases() {
@@ -132,9 +132,9 @@ TEST(FlexibleMissile, SteadyStatesAgree) {
 // 2 pi sqrt(Iyy / -M_alpha), M_alpha = qbar S d (Cma + Cm2 |sin alpha_t|) at the flight's mean
 // dynamic pressure, Mach and total angle of attack over the first 2 s.
 TEST(FlexibleMissile, RigidPeriodWithTheCfdTableFollowsItsPitchStiffness) {
-  const ::Run r = run_case("rigid_cfd_table", env("FF_SSP_RIGID"),
-                         "--set flow.model=coefficients "
-                         "--set flow.coefficients_file=aim7_cfd_coefficients.csv");
+  const Flight r = run_case("rigid_cfd_table", env("FF_SSP_RIGID"),
+                            "--set flow.model=coefficients "
+                            "--set flow.coefficients_file=aim7_cfd_coefficients.csv");
   ASSERT_GE(r.crossings.size(), 4u);
   const auto& t = r.c.at("time");
   double qbar = 0.0, mach = 0.0, sin_alpha = 0.0;
