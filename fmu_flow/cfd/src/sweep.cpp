@@ -14,6 +14,14 @@ namespace ff::cfd {
 namespace {
 
 /// Slope and intercept of the least-squares line y = a + b x.
+/// The columns of <output>_sweep.csv, written and read.
+const std::vector<std::string>& sweep_columns() {
+  static const std::vector<std::string> columns{
+      "mach", "alpha_deg", "iterations", "orders", "converged", "CD", "CL",
+      "CFx",  "CFy",       "CFz",        "CMx",    "CMy",       "CMz"};
+  return columns;
+}
+
 Eigen::Vector2d fit_line(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
   Eigen::MatrixXd a(x.size(), 2);
   a.col(0).setOnes();
@@ -45,7 +53,26 @@ Eigen::Vector2d fit_slope(const Eigen::VectorXd& s, const Eigen::VectorXd& c, bo
 /// Writes the sweep's tables, naming the points rerun at a lower CFL and those that failed.
 void write_tables_of(const CaseSetup& setup, const std::vector<SweepPoint>& points,
                      const std::vector<std::string>& failed,
-                     const std::vector<std::string>& retried, std::ostream& log);
+                     const std::vector<std::string>& retried, std::ostream& log) {
+  std::ostringstream ref;
+  const Vec3& mc = setup.reference.moment_center;
+  ref << "reference: area S = " << setup.reference.area
+      << " m2, length d = ref_length = " << setup.reference.length << " m, moment centre (" << mc[0]
+      << ", " << mc[1] << ", " << mc[2]
+      << ") in mesh axes (x_ref); body axes x_B = -x, y_B = y, z_B = -z";
+  std::ostringstream gas;
+  gas << "free stream p = " << setup.pressure << " Pa, T = " << setup.temperature
+      << " K, gamma = " << setup.gas.gamma << "; inviscid (Euler), mesh " << setup.mesh.string();
+  std::vector<std::string> comments{
+      "Written by a flexflight-cfd sweep: CX0, CX2, CNa, Cma, CN2, Cm2 fitted over alpha per "
+      "Mach (CN2, Cm2 only with two sizes of alpha besides 0).",
+      ref.str(), gas.str(), "Cmq, Clp, Cld, CNpa, Cmpa, xcp: not computed by a steady sweep (0)."};
+  for (const auto& r : retried) comments.push_back("rerun after a divergence: " + r);
+  for (const auto& f : failed) comments.push_back("FAILED, not in the table: " + f);
+  if (!write_sweep_tables(setup.output, points, comments))
+    log << "sweep: fewer than two angles of attack per Mach number, so no " << setup.output
+        << "_coefficients.csv\n";
+}
 
 }  // namespace
 
@@ -132,13 +159,10 @@ std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log,
             retried.push_back(note.str());
           }
           break;
-        } catch (const DivergedError& e) {
-          any_diverged = true;
-          if (attempt >= setup.sweep_retries) {
-            failed.push_back(name.str() + " (" + e.what() + ")");
-            break;
-          }
-        } catch (const NonPhysicalStateError& e) {
+        } catch (const std::runtime_error& e) {
+          const bool diverged = dynamic_cast<const DivergedError*>(&e) != nullptr;
+          if (!diverged && dynamic_cast<const NonPhysicalStateError*>(&e) == nullptr) throw;
+          any_diverged = any_diverged || diverged;
           if (attempt >= setup.sweep_retries) {
             failed.push_back(name.str() + " (" + e.what() + ")");
             break;
@@ -164,38 +188,12 @@ std::vector<SweepPoint> run_sweep(const CaseSetup& setup, std::ostream& log,
   return points;
 }
 
-namespace {
-
-void write_tables_of(const CaseSetup& setup, const std::vector<SweepPoint>& points,
-                     const std::vector<std::string>& failed,
-                     const std::vector<std::string>& retried, std::ostream& log) {
-  std::ostringstream ref;
-  const Vec3& mc = setup.reference.moment_center;
-  ref << "reference: area S = " << setup.reference.area
-      << " m2, length d = ref_length = " << setup.reference.length << " m, moment centre (" << mc[0]
-      << ", " << mc[1] << ", " << mc[2]
-      << ") in mesh axes (x_ref); body axes x_B = -x, y_B = y, z_B = -z";
-  std::ostringstream gas;
-  gas << "free stream p = " << setup.pressure << " Pa, T = " << setup.temperature
-      << " K, gamma = " << setup.gas.gamma << "; inviscid (Euler), mesh " << setup.mesh.string();
-  std::vector<std::string> comments{
-      "Written by a flexflight-cfd sweep: CX0, CX2, CNa, Cma, CN2, Cm2 fitted over alpha per "
-      "Mach (CN2, Cm2 only with two sizes of alpha besides 0).",
-      ref.str(), gas.str(), "Cmq, Clp, Cld, CNpa, Cmpa, xcp: not computed by a steady sweep (0)."};
-  for (const auto& r : retried) comments.push_back("rerun after a divergence: " + r);
-  for (const auto& f : failed) comments.push_back("FAILED, not in the table: " + f);
-  if (!write_sweep_tables(setup.output, points, comments))
-    log << "sweep: fewer than two angles of attack per Mach number, so no " << setup.output
-        << "_coefficients.csv\n";
-}
-
-}  // namespace
-
 bool write_sweep_tables(const std::string& output, const std::vector<SweepPoint>& points,
                         const std::vector<std::string>& comments) {
   std::ofstream sweep(output + "_sweep.csv");
-  sweep << std::setprecision(10)
-        << "mach,alpha_deg,iterations,orders,converged,CD,CL,CFx,CFy,CFz,CMx,CMy,CMz\n";
+  for (std::size_t k = 0; k < sweep_columns().size(); ++k)
+    sweep << (k > 0 ? "," : "") << sweep_columns()[k];
+  sweep << '\n' << std::setprecision(10);
   std::set<double> machs;
   for (const auto& p : points) {
     const auto& f = p.result.forces;
@@ -225,9 +223,7 @@ bool write_sweep_tables(const std::string& output, const std::vector<SweepPoint>
 std::vector<SweepPoint> read_sweep_table(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
-  const std::vector<std::string> columns{"mach", "alpha_deg", "iterations", "orders", "converged",
-                                         "CD",   "CL",        "CFx",        "CFy",    "CFz",
-                                         "CMx",  "CMy",       "CMz"};
+  const std::vector<std::string>& columns = sweep_columns();
   std::vector<SweepPoint> points;
   std::string line;
   bool header = false;
