@@ -107,23 +107,25 @@ def make_table(prefix, strip_path, cant, out, comments=()):
 
 
 def convergence(prefix, out=sys.stdout, window=100):
-    """Per sweep point: iterations, orders, load ranges over the last `window` iterations."""
+    """Per sweep point: iterations, orders, load ranges over the last `window` iterations.
+    Returns the points, the largest relative range and the solver time summed over the points."""
     points = read_table(prefix + "_sweep.csv")
     scale = {}
     for p in sorted(points, key=lambda p: abs(p["alpha_deg"]), reverse=True):
         if p["alpha_deg"] != 0.0:  # the last written is the smallest nonzero alpha
             scale[p["mach"]] = (abs(p["CFx"]), abs(p["CFz"]), abs(p["CMy"]))
     out.write("mach,alpha_deg,iterations,orders,steady_CX,steady_CN,steady_Cm,steady\n")
-    worst = 0.0
+    worst = seconds = 0.0
     for p in points:
         hist = read_table(f"{prefix}_M{p['mach']:g}_a{p['alpha_deg']:g}_history.csv")[-window:]
+        seconds += hist[-1]["seconds"] if "seconds" in hist[-1] else 0.0
         ref = scale.get(p["mach"], (1.0, 1.0, 1.0))
         moved = [(max(h[k] for h in hist) - min(h[k] for h in hist)) / max(r, 1e-300)
                  for k, r in zip(("CFx", "CFz", "CMy"), ref)]
         worst = max(worst, max(moved))
         out.write(f"{p['mach']:g},{p['alpha_deg']:g},{int(p['iterations'])},{p['orders']:.2f},"
                   f"{moved[0]:.2e},{moved[1]:.2e},{moved[2]:.2e},{max(moved):.2e}\n")
-    return points, worst
+    return points, worst, seconds
 
 
 def run_sweep(args):
@@ -187,12 +189,10 @@ def run_sweep(args):
             if line.startswith("mesh ") and " cells, " in line:
                 cells = int(line.rsplit(": ", 1)[1].split()[0])
     with open(os.path.join(args.out, "convergence.csv"), "w") as f:
-        points, worst = convergence(prefix, f)
+        points, worst, seconds = convergence(prefix, f)
     with open(os.path.join(args.out, "convergence.csv")) as f:
         sys.stdout.write(f.read())
     least = min(p["orders"] for p in points)
-    seconds = sum(read_table(f"{prefix}_M{p['mach']:g}_a{p['alpha_deg']:g}_history.csv")[-1]
-                  ["seconds"] for p in points)
     table = os.path.join(args.out, f"{name}_cfd_coefficients.csv")
     mc = args.moment_center
     make_table(prefix, args.strip_table, args.cant, table, comments=(
