@@ -12,7 +12,8 @@ standard error of T is from its covariance. Needs numpy and scipy (Debian's /usr
 Usage: cfd_periods.py NAME=run.csv [NAME=run.csv ...] [--t0 T] [--t1 T] [--reference NAME]
                       [--plot FILE.png]
 Prints one row per run and signal: period, its standard error, amplitude, damping, the RMS fit
-residual, and the difference from the reference run's period (default: the first run).
+residual, the trend c0 + c1 t at the window's end (the mean angle the oscillation decays to), and
+the difference from the reference run's period (default: the first run).
 """
 import argparse
 import csv
@@ -36,7 +37,7 @@ def model(t, c0, c1, a, sigma, omega, phi):
 
 
 def fit(t, y):
-    """Returns (T, sd_T, amplitude, sigma, rms residual)."""
+    """Returns (T, sd_T, amplitude, sigma, rms residual, trend at t[-1])."""
     best = None
     for period in np.linspace(0.1, 0.8, 701):
         w = 2 * math.pi / period
@@ -53,7 +54,7 @@ def fit(t, y):
     period = 2 * math.pi / p[4]
     sd = period / p[4] * math.sqrt(max(cov[4, 4], 0.0))
     rms = float(np.sqrt(np.mean((model(t, *p) - y) ** 2)))
-    return period, sd, p[2], p[3], rms
+    return period, sd, p[2], p[3], rms, p[0] + p[1] * t[-1]
 
 
 def main():
@@ -78,15 +79,16 @@ def main():
         keep = (c["time"] >= a.t0 - 1e-12) & (c["time"] <= t1 + 1e-12)
         t = c["time"][keep]
         for sig in ("alpha", "beta"):
-            period, sd, amp, sigma, rms = fit(t, c["flow." + sig][keep])
+            period, sd, amp, sigma, rms, end = fit(t, c["flow." + sig][keep])
             periods[(name, sig)] = period
-            rows.append((name, sig, period, sd, amp, sigma, rms, len(t)))
+            rows.append((name, sig, period, sd, amp, sigma, rms, len(t), end))
     print(f"window {a.t0:g} .. {t1:g} s; reference {ref}")
-    print("run,signal,period_s,sd_s,amplitude_deg,damping_1/s,rms_deg,points,diff_vs_ref_%")
-    for name, sig, period, sd, amp, sigma, rms, n in rows:
+    print("run,signal,period_s,sd_s,amplitude_deg,damping_1/s,rms_deg,points,trend_end_deg,"
+          "diff_vs_ref_%")
+    for name, sig, period, sd, amp, sigma, rms, n, end in rows:
         diff = 100 * (period / periods[(ref, sig)] - 1)
         print(f"{name},{sig},{period:.5f},{sd:.5f},{math.degrees(amp):.4f},{sigma:.3f},"
-              f"{math.degrees(rms):.5f},{n},{diff:+.2f}")
+              f"{math.degrees(rms):.5f},{n},{math.degrees(end):.5f},{diff:+.2f}")
     if a.plot:
         import matplotlib
         matplotlib.use("Agg")

@@ -38,6 +38,12 @@ void FlowModel::register_cfd_parameters() {
          "(0: the residual drop alone)")
       .parameter()
       .min(0.0);
+  t.integer("cfd_predictor", cfd_settings_.predictor,
+            "start of a step's sub-iterations: 0 the previous step's flow, 1 its linear "
+            "extrapolation in time")
+      .parameter()
+      .min(0)
+      .max(1);
   t.integer("cfd_order", cfd_settings_.order, "spatial order, 1 or 2").parameter().min(1).max(2);
   t.enumeration("cfd_viscous", "Flow.Viscous", cfd_settings_.viscous,
                 "viscous model: euler, laminar or sa (RANS, Spalart-Allmaras); the last two make "

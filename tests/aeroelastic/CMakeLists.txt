@@ -55,12 +55,23 @@ if(TARGET flexible_missile_flexible_ssp AND TARGET flexflight AND EXISTS ${missi
     flexible_missile_flexible_ssp flexflight)
 endif()
 
-# The long validation (label long, ~20 min on 2 shared cores): rigid vs flexible with model = cfd
-# on the shipped missile mesh over 0.4 s of flight, periods against the strip model's
-# (examples/flexible_missile/run_cfd_validation.sh; passes when the flexible period is longer).
-if(TARGET flexible_missile_flexible_ssp AND TARGET flexible_missile_rigid_ssp AND TARGET flexflight)
+# The long validations (label long): rigid, flexible and rigid_bw with model = cfd over 0.4 s of
+# flight, periods against the strip model's and against the pitch stiffness of the same CFD's
+# steady solutions (examples/flexible_missile/run_cfd_validation.sh; passes when the coupled rigid
+# period is within 3 % of the pitch stiffness's and the coupled and quasi-static period ratios
+# agree within 0.03; the paper's findings are printed). First order on the shipped mesh (~30 min
+# on 2 cores), and second order on the refined family's coarsest mesh (191,583 tetrahedra,
+# Newton-Krylov sub-iterations; ~110 min on 2 cores).
+if(TARGET flexible_missile_flexible_ssp AND TARGET flexible_missile_rigid_ssp
+   AND TARGET flexible_missile_rigid_bw_ssp AND TARGET flexflight)
   ff_add_command_test(aeroelastic_flexible_missile_cfd_validation
     COMMAND bash ${PROJECT_SOURCE_DIR}/examples/flexible_missile/run_cfd_validation.sh
             ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cfd_validation
     LABELS long TIMEOUT 3600)
+  if(FF_GMSH)
+    ff_add_command_test(aeroelastic_flexible_missile_cfd_second_order_validation
+      COMMAND bash ${PROJECT_SOURCE_DIR}/examples/flexible_missile/run_cfd_validation.sh
+              ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cfd_second_order_validation
+      LABELS long TIMEOUT 10800 ENVIRONMENT SCHEME=second GMSH=${FF_GMSH})
+  endif()
 endif()

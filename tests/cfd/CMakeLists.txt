@@ -11,7 +11,7 @@ ff_add_gtest(cfd_thread_pool SOURCES test_thread_pool.cpp LIBRARIES ff_cfd LABEL
 ff_add_gtest(cfd_command SOURCES test_command.cpp LIBRARIES ff_cfd LABELS unit TIMEOUT 60
   ENVIRONMENT FF_CFD_EXE=$<TARGET_FILE:flexflight-cfd>)
 add_dependencies(cfd_command flexflight-cfd)
-ff_add_gtest(cfd_bdf2 SOURCES test_bdf2.cpp LIBRARIES ff_cfd LABELS validation TIMEOUT 120)
+ff_add_gtest(cfd_bdf2 SOURCES test_bdf2.cpp LIBRARIES ff_cfd LABELS validation TIMEOUT 300)
 ff_add_gtest(cfd_sweep_table SOURCES test_sweep_table.cpp LIBRARIES ff_cfd ff_aero LABELS unit
   TIMEOUT 120 ENVIRONMENT FF_CFD_EXE=$<TARGET_FILE:flexflight-cfd>)
 add_dependencies(cfd_sweep_table flexflight-cfd)

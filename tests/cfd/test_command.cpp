@@ -107,5 +107,12 @@ TEST(CfdCommand, RefusesUnknownKeys) {
   EXPECT_EQ(run("cmd_typo.cfg"), 1);
 }
 
+TEST(CfdCommand, NamesTheWordsOfAKeyThatTakesTwo) {
+  std::ofstream("cmd_predictor.cfg") << "mesh = none.msh\nmach = 3\npredictor = quadratic\n";
+  EXPECT_EQ(run("cmd_predictor.cfg"), 1);
+  EXPECT_NE(command_log().find("predictor must be previous or linear"), std::string::npos)
+      << command_log();
+}
+
 }  // namespace
 }  // namespace ff::cfd

@@ -127,6 +127,7 @@ CaseSetup read_case_setup(const Config& c) {
     throw std::runtime_error("config: krylov_tolerance must lie between 0 and 1 (exclusive)");
   s.solver.inner_iterations = c.integer("inner_iterations", s.solver.inner_iterations);
   s.solver.inner_drop = c.number("inner_drop", s.solver.inner_drop);
+  s.solver.predictor = one_of_two(c, "predictor", "previous", "linear") ? 0 : 1;
   s.threads = c.integer("threads", 2);
   s.reorder = c.flag("reorder", true);
   for (const auto& [name, type] : c.with_prefix("bc."))

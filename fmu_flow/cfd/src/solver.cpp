@@ -361,6 +361,21 @@ void Solver::move_mesh(double dt, bool bdf2) {
   if (!first.empty()) throw MeshError(first, first == error ? element : -1);
 }
 
+void Solver::predict(double ratio) {
+  // Every cell, halo cells included: a halo cell's U^n and U^(n-1) are its owner's, so is its
+  // prediction.
+  const double gamma = gas_.gamma;
+  auto pressure = [gamma](const Vec5& w) {
+    return (gamma - 1.0) * (w[4] - 0.5 * w.segment<3>(1).squaredNorm() / w[0]);
+  };
+  pool_.parallel_for(mesh_.num_cells(), [&](int lo, int hi, int) {
+    for (int c = lo; c < hi; ++c) {
+      const Vec5 w = un_[c] + ratio * (un_[c] - unm1_[c]);
+      if (w[0] >= 0.5 * un_[c][0] && pressure(w) >= 0.5 * pressure(un_[c])) u_[c] = w;
+    }
+  });
+}
+
 int Solver::advance(double dt, const Monitor& monitor, const InnerStop& stop) {
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t) {
@@ -369,6 +384,7 @@ int Solver::advance(double dt, const Monitor& monitor, const InnerStop& stop) {
   const bool bdf2 = step_ > 0 && std::abs(dt_previous_ - dt) <= 1e-12 * dt;
   unm1_ = un_;
   un_ = u_;
+  if (options_.predictor == 1 && step_ > 0) predict(dt / dt_previous_);
   const double a = bdf2 ? 1.5 : 1.0;
   last_step_ = StepReport{};
   const auto start = Clock::now();

@@ -59,6 +59,8 @@ cfd::SolverOptions solver_options(const CfdSettings& s) {
   if (s.inner_iterations < 1) throw std::invalid_argument("cfd_inner_iterations must be >= 1");
   if (!(s.inner_load_tolerance >= 0))
     throw std::invalid_argument("cfd_inner_load_tolerance must be >= 0");
+  if (s.predictor < 0 || s.predictor > 1)
+    throw std::invalid_argument("cfd_predictor must be 0 or 1");
   if (s.krylov_vectors < 0) throw std::invalid_argument("cfd_krylov_vectors must be >= 0");
   if (!(s.krylov_cfl > 0)) throw std::invalid_argument("cfd_krylov_cfl must be > 0");
   if (s.steady_iterations < 0) throw std::invalid_argument("cfd_steady_iterations must be >= 0");
@@ -67,6 +69,7 @@ cfd::SolverOptions solver_options(const CfdSettings& s) {
   o.cfl_start = std::min(5.0, s.cfl);
   o.inner_iterations = s.inner_iterations;
   o.inner_drop = s.inner_drop;
+  o.predictor = s.predictor;
   o.krylov_vectors = s.krylov_vectors;
   o.krylov_cfl = s.krylov_cfl;
   o.max_iterations = s.steady_iterations;

@@ -91,6 +91,7 @@ Message init_message(const InitRequest& q) {
   w.put(s.inner_iterations);
   w.put(s.inner_drop);
   w.put(s.inner_load_tolerance);
+  w.put(s.predictor);
   w.put(s.order);
   w.put(s.viscous);
   w.put(s.krylov_vectors);
@@ -121,6 +122,7 @@ InitRequest read_init(const Message& m) {
     s.inner_iterations = r.get<int>();
     s.inner_drop = r.get<double>();
     s.inner_load_tolerance = r.get<double>();
+    s.predictor = r.get<int>();
     s.order = r.get<int>();
     s.viscous = r.get<int>();
     s.krylov_vectors = r.get<int>();

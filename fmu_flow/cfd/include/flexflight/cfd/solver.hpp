@@ -67,6 +67,14 @@ struct SolverOptions {
   // Unsteady dual time stepping
   int inner_iterations = 40;
   double inner_drop = 3.0;  ///< orders per physical step
+  /// Where the sub-iterations of a physical step start: 0 at the previous step's solution U^n;
+  /// 1 at its linear extrapolation U^n + (dt / dt_prev)(U^n - U^(n-1)) (cell by cell; a cell whose
+  /// extrapolated density or pressure falls below half its U^n value starts at U^n). The
+  /// sub-iterations stop at a drop relative to their first residual, so what they leave
+  /// unconverged scales with the distance of the start from the step's solution: from U^n that is
+  /// O(dt) a step, and a systematic lag (a rotating mesh's flow behind the body) adds up over the
+  /// steps to an O(dt) error of the flight; from the extrapolation it is O(dt^2) a step.
+  int predictor = 0;
   /// Moving mesh: normal grid speeds from swept volumes (GCL) or, for tests only, node velocities.
   GridFlux grid_flux = GridFlux::SweptVolume;
   /// RANS (SpatialOptions::viscous = SpalartAllmaras): the nu~ equation, one implicit step after
@@ -216,6 +224,9 @@ class Solver {
   void newton_krylov_step(double cfl, double physical_dt, double bdf_a);
   /// The ALE step of the mesh (MeshError on every partition when one has an inverted cell).
   void move_mesh(double dt, bool bdf2);
+  /// u_ = U^n + ratio (U^n - U^(n-1)) where that keeps density and pressure
+  /// (SolverOptions::predictor).
+  void predict(double ratio);
 
   const Mesh& mesh_;
   Mesh* movable_ = nullptr;  ///< the same mesh, when constructed non-const

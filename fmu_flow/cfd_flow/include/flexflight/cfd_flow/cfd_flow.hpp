@@ -39,6 +39,9 @@ struct CfdSettings {
   /// Also end the sub-iterations when the loads' estimated error (load_convergence.hpp) is below
   /// this, relative (0: the residual drop alone).
   double inner_load_tolerance = 0.0;
+  /// Start of a step's sub-iterations (SolverOptions::predictor): 0 the previous step's
+  /// solution, 1 its linear extrapolation in time.
+  int predictor = 0;
   int order = 2;  ///< 1 or 2
   /// cfd::ViscousModel's value: 0 Euler, 1 laminar Navier–Stokes with adiabatic no-slip walls
   /// (the mesh's wall patches; Sutherland's law at the air's temperature), 2 RANS with the
