@@ -138,7 +138,7 @@ if [[ $static == 1 ]]; then
   "$python" "$here/cfd_static_aeroelastic.py" "$build" --model strip | tee "$out/static_strip.txt"
 fi
 "$python" - "$out" "$static" $cases <<'PY'
-import csv, os, sys
+import csv, sys
 out, static, cases = sys.argv[1], sys.argv[2] == "1", sys.argv[3:]
 rows = [r for r in csv.reader(open(f"{out}/periods.csv")) if len(r) == 10 and r[0] != "run"]
 T = {(r[0], r[1]): float(r[2]) for r in rows}
