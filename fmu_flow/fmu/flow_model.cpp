@@ -214,11 +214,12 @@ void FlowModel::check_work_bounds() const {
   if (!(cfd_settings_.cfl > 0) || !std::isfinite(cfd_settings_.cfl))
     throw std::invalid_argument("cfd_cfl must be > 0 and finite, got " +
                                 std::to_string(cfd_settings_.cfl));
-  for (const auto& [name, drop] : {std::pair{"cfd_inner_drop", cfd_settings_.inner_drop},
-                                   {"cfd_steady_drop", cfd_settings_.steady_drop}})
-    if (!(drop >= 0) || !std::isfinite(drop))
+  for (const auto& [name, value] : {std::pair{"cfd_inner_drop", cfd_settings_.inner_drop},
+                                    {"cfd_steady_drop", cfd_settings_.steady_drop},
+                                    {"cfd_limiter_length", cfd_settings_.limiter_length}})
+    if (!(value >= 0) || !std::isfinite(value))
       throw std::invalid_argument(std::string(name) + " must be >= 0 and finite, got " +
-                                  std::to_string(drop));
+                                  std::to_string(value));
 }
 
 void FlowModel::build() {

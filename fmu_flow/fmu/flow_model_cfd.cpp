@@ -66,6 +66,12 @@ void FlowModel::register_cfd_parameters() {
          "orders of residual drop that end the initial steady solution")
       .parameter()
       .min(0.0);
+  t.real("cfd_limiter_length", cfd_settings_.limiter_length,
+         "reference length of the Venkatakrishnan limiter, eps^2 = (K h / length)^3 scale^2 "
+         "(0: d_ref, the length the CFD's grid studies use)")
+      .parameter()
+      .unit("m")
+      .min(0.0);
   t.integer("cfd_threads", cfd_settings_.threads, "CFD worker threads").parameter().min(1);
   t.integer("cfd_ranks", cfd_ranks_,
             "MPI ranks of the CFD: 1 = the solver inside the FMU; N > 1 = a separate job "
@@ -120,6 +126,8 @@ void FlowModel::build_cfd() {
     }
   }
   cfd_.reset();  // a job of the last build ends before the next starts
+  CfdSettings settings = cfd_settings_;
+  if (settings.limiter_length == 0.0) settings.limiter_length = d_ref_;
   if (cfd_ranks_ > 1) {
     // The job reads the mesh and the modal file itself, on every rank.
     CfdJobOptions options;
@@ -130,7 +138,7 @@ void FlowModel::build_cfd() {
     cfd_job::InitRequest init;
     init.mesh_file = mesh.string();
     init.x_cg = x_cg_;
-    init.settings = cfd_settings_;
+    init.settings = settings;
     init.modal_file = path.string();
     init.n_modes = n_modes_;
     cfd_ = std::make_unique<CfdJob>(options, init);
@@ -150,7 +158,7 @@ void FlowModel::build_cfd() {
                                   " modes");
   }
   cfd_ = std::make_unique<InProcessCfd>(
-      std::make_unique<CfdFlow>(mesh, x_cg_, cfd_settings_, data.get(), n_modes_));
+      std::make_unique<CfdFlow>(mesh, x_cg_, settings, data.get(), n_modes_));
   cfd_cells_ = static_cast<int>(cfd_->cells());
   cfd_steps_ = 0;
   cfd_unconverged_steps_ = cfd_timed_steps_ = 0;
@@ -198,6 +206,7 @@ std::vector<double> FlowModel::cfd_signature() const {
                         cfd_settings_.krylov_cfl,
                         static_cast<double>(cfd_settings_.steady_iterations),
                         cfd_settings_.steady_drop,
+                        cfd_settings_.limiter_length,
                         static_cast<double>(cfd_settings_.threads),
                         static_cast<double>(cfd_ranks_),
                         static_cast<double>(std::hash<std::string>{}(mesh_file_)),

@@ -15,9 +15,10 @@
 // Tolerance (the inner-iteration tolerance): the partitions solve the same discrete equations
 // (residual bit for bit, tests/cfd/test_distributed_residual) with block-Jacobi LU-SGS, so they
 // differ from one process only by what the sub-iterations leave unconverged. Every step
-// sub-iterates until the residual fell kInnerDrop = 4 orders or for 200 sub-iterations (the
-// unfrozen limiter keeps a few steps from 4 orders: they are counted); the loads of every step
-// then agree within kTolerance = 1e-6 relative (|dF| / |F|, |dM| / |M|, |dQ| / |Q|).
+// sub-iterates until the residual fell kInnerDrop = 5 orders (400 sub-iterations at most, which
+// no step needs: the count of steps at the limit is printed); the loads of every step then agree
+// within kTolerance = 1e-6 relative (|dF| / |F|, |dM| / |M|, |dQ| / |Q|). At 4 orders a step they
+// differ by 2.2e-6 (2 ranks): what 4 orders leave is of that size on this body.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -36,7 +37,7 @@ namespace {
 using namespace test;
 
 constexpr double kTolerance = 1e-6;
-constexpr double kInnerDrop = 4.0;
+constexpr double kInnerDrop = 5.0;
 constexpr int kSteps = 21;  // BDF1, then 20 BDF2
 
 int rank_of(MPI_Comm c = MPI_COMM_WORLD) {
@@ -73,7 +74,11 @@ const std::string& mesh_file() {
   return path;
 }
 
-CfdSettings settings(int threads) { return pitching_settings(threads, kInnerDrop); }
+CfdSettings settings(int threads) {
+  CfdSettings s = pitching_settings(threads, kInnerDrop);
+  s.inner_iterations = 400;
+  return s;
+}
 CfdInputs inputs_at(double t) { return pitching_inputs(t); }
 
 // Sub-iterations of every step, as text, and how many steps used the most allowed.

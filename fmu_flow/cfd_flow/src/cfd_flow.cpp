@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -37,7 +38,7 @@ modal::ModalData first_modes(const modal::ModalData* data, int n) {
   return out;
 }
 
-cfd::SpatialOptions spatial_options(const CfdSettings& s, const cfd::Mesh& mesh) {
+cfd::SpatialOptions spatial_options(const CfdSettings& s, double wall_extent) {
   if (s.order != 1 && s.order != 2)
     throw std::invalid_argument("cfd_order must be 1 or 2, got " + std::to_string(s.order));
   cfd::SpatialOptions o;
@@ -48,9 +49,9 @@ cfd::SpatialOptions spatial_options(const CfdSettings& s, const cfd::Mesh& mesh)
   constexpr cfd::ViscousModel models[] = {cfd::ViscousModel::Euler, cfd::ViscousModel::Laminar,
                                           cfd::ViscousModel::SpalartAllmaras};
   o.viscous = models[s.viscous];
-  double length = 0.0;
-  for (const cfd::Vec3& x : mesh.nodes) length = std::max(length, x.norm());
-  o.ref_length = length > 0 ? length : 1.0;
+  if (!(s.limiter_length >= 0) || !std::isfinite(s.limiter_length))
+    throw std::invalid_argument("cfd_limiter_length must be >= 0 and finite");
+  o.ref_length = s.limiter_length > 0 ? s.limiter_length : wall_extent;
   return o;
 }
 
@@ -152,7 +153,8 @@ CfdFlow::CfdFlow(cfd::Mesh reference, const cfd::Mesh* whole, const std::vector<
   convergence_ = std::make_unique<LoadConvergence>(std::max(arm, 1e-12), mode_scale);
   const cfd::Vec5 still = (cfd::Vec5() << 1.0, 0.0, 0.0, 0.0, 1e5).finished();
   bc_ = std::make_unique<cfd::BoundaryConditions>(mesh_, gas_, still);
-  solver_ = std::make_unique<cfd::Solver>(mesh_, gas_, *bc_, spatial_options(settings_, full),
+  solver_ = std::make_unique<cfd::Solver>(mesh_, gas_, *bc_,
+                                          spatial_options(settings_, std::max(arm, 1e-12)),
                                           solver_options(settings_), pool_, coupling_);
   loads_.Q = Eigen::VectorXd::Zero(n_modes_);
 }

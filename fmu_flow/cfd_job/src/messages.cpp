@@ -98,6 +98,7 @@ Message init_message(const InitRequest& q) {
   w.put(s.krylov_cfl);
   w.put(s.steady_iterations);
   w.put(s.steady_drop);
+  w.put(s.limiter_length);
   w.put(s.threads);
   w.put(s.gamma);
   w.put(s.gas_constant);
@@ -129,6 +130,7 @@ InitRequest read_init(const Message& m) {
     s.krylov_cfl = r.get<double>();
     s.steady_iterations = r.get<int>();
     s.steady_drop = r.get<double>();
+    s.limiter_length = r.get<double>();
     s.threads = r.get<int>();
     s.gamma = r.get<double>();
     s.gas_constant = r.get<double>();

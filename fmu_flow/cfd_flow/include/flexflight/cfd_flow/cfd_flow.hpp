@@ -53,6 +53,10 @@ struct CfdSettings {
   double krylov_cfl = 200.0;    ///< pseudo-time CFL of the Newton–Krylov sub-iterations
   int steady_iterations = 300;  ///< the initial steady solution: at most this many iterations
   double steady_drop = 4.0;     ///< ... or this many orders
+  /// The Venkatakrishnan limiter's reference length, m (SpatialOptions::ref_length: eps^2 =
+  /// (K h / length)^3 scale^2): the body's diameter, as the CLI's grid studies use it. 0: the
+  /// wall's largest extent across the axis (the diameter, or the span with fins).
+  double limiter_length = 0.0;
   int threads = 2;
   double gamma = 1.4, gas_constant = 287.05;
 };

@@ -21,7 +21,7 @@
 namespace ff::cfd_job {
 
 /// Protocol version, checked by init (a server of another build refuses it by name).
-inline constexpr std::uint32_t kProtocolVersion = 5;
+inline constexpr std::uint32_t kProtocolVersion = 6;
 
 struct InitRequest {
   std::string mesh_file;  ///< resolved path
