@@ -92,7 +92,8 @@ SolverLoads solver_loads(int model) {
   const cfd::Gas gas;
   cfd::ThreadPool pool(2);
   cfd::BoundaryConditions bc(mesh, gas, w);
-  cfd::SpatialOptions sp = ff::flow::test::cfd_flow_spatial_options(mesh, 1);
+  cfd::SpatialOptions sp =
+      ff::flow::test::cfd_flow_spatial_options(1, 0.010641);  // d_ref's default
   if (viscous)
     sp.viscous = model == 1 ? cfd::ViscousModel::Laminar : cfd::ViscousModel::SpalartAllmaras;
   cfd::SolverOptions so;
@@ -138,6 +139,28 @@ TEST(FlowCfd, SteadyLoadsEqualTheSolversOwnSteadyResult) {
   EXPECT_LT(F.x(), 0.0);  // drag
   EXPECT_LT(F.z(), 0.0);  // alpha > 0: normal force up (-z_B)
   EXPECT_NEAR(inst.get_real("mach"), kVB.norm() / air.speed_of_sound, 1e-12);
+}
+
+// The second-order limiter's length: cfd_limiter_length = 0 means d_ref (the length of the CFD's
+// grid studies), so the default and d_ref given explicitly are the same scheme, bit for bit; the
+// far field's size (0.23 m on this mesh) limits far more and moves the steady loads.
+TEST(FlowCfd, LimiterLengthDefaultsToTheReferenceDiameter) {
+  auto steady_loads = [](double length) {
+    FmuInstance inst(flow(), "cfd");
+    setup_cfd(inst, kSteadyIterations);
+    inst.set_integer(inst.vr("cfd_order"), 2);
+    if (length >= 0) inst.set_real("cfd_limiter_length", length);
+    initialize(inst);
+    Eigen::Matrix<double, 6, 1> loads;
+    loads << get3(inst, "F_B"), get3(inst, "M_B");
+    return loads;
+  };
+  const auto by_default = steady_loads(-1.0), d_ref = steady_loads(0.010641),
+             far = steady_loads(0.23);
+  const double moved = (far - by_default).norm() / by_default.norm();
+  std::printf("limiter length d_ref vs 0.23 m: loads differ by %.2e (relative)\n", moved);
+  EXPECT_EQ(by_default, d_ref);
+  EXPECT_GT(moved, 1e-4);
 }
 
 // The FMU's loads with cfd_viscous = model against the solver's own (the mesh resolves no

@@ -138,7 +138,8 @@ Steady steady_cfd(const std::string& msh, const Settings& set) {
   const auto air = ff::atmosphere::Isa1976().at(kAltitude);
   const cfd::Gas gas;
   cfd::ThreadPool pool(2);
-  const cfd::SpatialOptions sp = ff::flow::test::cfd_flow_spatial_options(mesh, 2);
+  const cfd::SpatialOptions sp =
+      ff::flow::test::cfd_flow_spatial_options(2, kD);  // the FMU's d_ref
   const cfd::SolverOptions so = steady_options(set);
   const double alpha = set.amplitude * kPi / 180;
   cfd::Vec5 w;
@@ -263,7 +264,8 @@ Fit plunge_cfd(const std::string& msh, const Settings& set) {
   const auto air = ff::atmosphere::Isa1976().at(kAltitude);
   const cfd::Gas gas;
   cfd::ThreadPool pool(2);
-  const cfd::SpatialOptions sp = ff::flow::test::cfd_flow_spatial_options(mesh, 2);
+  const cfd::SpatialOptions sp =
+      ff::flow::test::cfd_flow_spatial_options(2, kD);  // the FMU's d_ref
   cfd::SolverOptions so = steady_options(set);
   so.inner_iterations = set.inner;
   so.inner_drop = 3.0;
@@ -357,13 +359,13 @@ TEST(FlowCfdPitch, DampingAgreesWithSteadyStiffnessAndTheStripModel) {
               st.CN_alpha, st.CN_cone, st.CN_afterbody, st.Cm_alpha);
   std::printf("  cone CX %.5f, Taylor-Maccoll %.5f (p_c/p_inf %.5f)\n", st.CX_cone, cx_tm,
               tm.surface_pressure);
-  EXPECT_GE(st.orders, 3.0);  // observed 3.2 (n = 1; 3.2-3.6 over 100-1000 iterations), 4.4 (n = 2)
-  EXPECT_NEAR(st.CX_cone, cx_tm, 0.02 * cx_tm);  // observed -1.4 % (n = 1), -0.4 % (n = 2)
+  EXPECT_GE(st.orders, 3.0);                     // observed 6.0 in 249 iterations (n = 1)
+  EXPECT_NEAR(st.CX_cone, cx_tm, 0.02 * cx_tm);  // observed -1.1 % (n = 1)
   // Slender-body and linear theory: a cone's CN_alpha = 2 (per base area). The Euler value at
-  // a 9.5 deg cone and Mach 3 (M tan(delta) = 0.5) is a little lower; observed 1.83 (n = 1) and
-  // 1.82 (n = 1.5, 2): -9 %, within 12 %.
+  // a 9.5 deg cone and Mach 3 (M tan(delta) = 0.5) is a little lower; observed 1.81 (n = 1):
+  // -9 %, within 12 %.
   EXPECT_NEAR(st.CN_cone, 2.0, 0.24);
-  // Afterbody carry-over lift: positive and smaller than the nose's (observed 1.16, 1.19).
+  // Afterbody carry-over lift: positive and smaller than the nose's (observed 1.24, n = 1).
   EXPECT_GT(st.CN_afterbody, 0.0);
   EXPECT_LT(st.CN_afterbody, st.CN_cone);
 
@@ -400,8 +402,7 @@ TEST(FlowCfdPitch, DampingAgreesWithSteadyStiffnessAndTheStripModel) {
 
   // Mirror-symmetric mesh: no normal force at alpha = 0 (round-off and the 6-order residual).
   EXPECT_LT(std::abs(dy.CN0), 1e-4 * st.CN_alpha);
-  // (a) Quasi-steady stiffness: observed +0.5 % (Cm) and +5 % (CN) at n = 1, +1.6 % and +4.4 %
-  // at n = 2.
+  // (a) Quasi-steady stiffness: observed +1.5 % (Cm) and +2.7 % (CN) at n = 1.
   EXPECT_NEAR(dy.cm.c_alpha, st.Cm_alpha, 0.05 * st.Cm_alpha);
   EXPECT_NEAR(dy.cn.c_alpha, st.CN_alpha, 0.10 * st.CN_alpha);
   // (b) Damping, and its size against the strip model: the ratio damping / stiffness depends on
@@ -409,7 +410,7 @@ TEST(FlowCfdPitch, DampingAgreesWithSteadyStiffnessAndTheStripModel) {
   // strip model leaves out (apparent mass; the supersonic delay of the afterbody's carry-over
   // lift behind the nose; the afterbody lift itself), so the tolerance is the size slender-body
   // theory gives these terms for this body: |R_cfd - R_strip| <= |R_sbt - R_strip|.
-  // Observed R_cfd = -5.23 (n = 1), -5.07 (n = 2) against R_strip = -4.69 and R_sbt = -2.56:
+  // Observed R_cfd = -5.25 (n = 1) against R_strip = -4.73 and R_sbt = -2.56:
   // the Euler damping is larger than the strip model's, not smaller as slender-body theory would
   // have it (the plunge below and fmu_flow/README.md: the afterbody's carry-over lift).
   EXPECT_LT(dy.cm.c_q, 0.0);
