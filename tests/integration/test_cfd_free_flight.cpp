@@ -253,7 +253,7 @@ TEST(CfdFreeFlight, LogsTheCostPerStep) {
 // Newton–Krylov sub-iterations (cfd_krylov_vectors) at second order on the same body: 10 coupled
 // steps, each converged 6 orders, by two different Newton–Krylov settings (GMRES vectors and
 // CFL). The converged steps solve the same discrete equations, so the two flights' loads agree
-// to the iteration error: measured 1.9e-8 of the largest |F| component and 7.9e-7 of |M|'s
+// to the iteration error: measured 2.3e-8 of the largest |F| component and 8.1e-7 of |M|'s
 // (bound 1e-4 of each). With first-order holds set during the Newton iterations the moments
 // differed by 1.4e-3; with Newton–Krylov in the initial steady solution from 2 orders on (the
 // limiters then froze at different states), by 6.1e-5.
