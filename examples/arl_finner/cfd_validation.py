@@ -104,6 +104,13 @@ def compare(cfd, table, tol):
               f"{c['flow.mach'][-1]:.3f}, spin {c['body.omega_B[1]'][0]:.0f} -> "
               f"{c['body.omega_B[1]'][-1]:.0f} rad/s, max total yaw "
               f"{max(c['flow.alpha_total']) * deg:.3f} deg, mean speed {V:.1f} m/s")
+    for path, roots in ((cfd, rc), (table, rt)):
+        if len(roots) < 2:
+            print(f"cfd_validation.py: {path}: the fit of its complex yaw finds {len(roots)} of "
+                  "the 2 epicyclic modes (oscillating slower than half the spin and damped or "
+                  "growing more slowly than they turn); no frequencies to compare",
+                  file=sys.stderr)
+            return False
     for i, name in enumerate(("fast", "slow")):
         fc, ft = rc[i].imag * Vc, rt[i].imag * Vt
         dc, dt = rc[i].real * Vc, rt[i].real * Vt
