@@ -64,7 +64,14 @@ if [[ $scheme == second ]]; then
   fi
 fi
 flow_set=() static_set=()
-for kv in "${settings[@]}"; do flow_set+=(--set "flow.$kv"); static_set+=(--set "$kv"); done
+# The static solutions' steady starts by LU-SGS alone (the same discrete equations, converged to
+# 6 orders): with Newton-Krylov the first of them, at alpha = -1 deg, had not converged after
+# 20 min (README.md, "Second order with converged steps").
+for kv in "${settings[@]}"; do
+  flow_set+=(--set "flow.$kv")
+  [[ $kv == cfd_krylov_* ]] || static_set+=(--set "$kv")
+done
+[[ $scheme == second ]] && static_set+=(--set cfd_krylov_vectors=0)
 [[ -n ${mesh:-} ]] && flow_set+=(--set "flow.mesh_file=$mesh") && static_set+=(--mesh "$mesh")
 
 run_cfd() {  # case
