@@ -12,8 +12,7 @@
 #               a step (~20 min on 2 cores); second: second order on the refined family's coarsest
 #               mesh (missile_cfd.geo -setnumber family 1, s = MESH_S, made here by gmsh), the
 #               steady start to 6 orders (1500 iterations at most) and every step by Newton-Krylov
-#               to 2 orders (30 sub-iterations at most; ~2.5 h on 2 cores, most of it rigid_bw,
-#               whose steps do not reach 2 orders: README.md)
+#               to 2 orders (30 sub-iterations at most; ~65 min on 2 cores: README.md)
 #     STOP (0.40 s), STEP (1e-3 s first, 2e-3 s second), CASES ("rigid flexible rigid_bw"),
 #     PARALLEL (1: the CFD runs side by side with one CFD thread each, the default of first;
 #               0: one after the other with two, the default of second),

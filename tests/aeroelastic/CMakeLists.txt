@@ -61,7 +61,7 @@ endif()
 # period is within 3 % of the pitch stiffness's and the coupled and quasi-static period ratios
 # agree within 0.03; the paper's findings are printed). First order on the shipped mesh (~30 min
 # on 2 cores), and second order on the refined family's coarsest mesh (191,583 tetrahedra,
-# Newton-Krylov sub-iterations; ~2.5 h on 2 cores, most of it rigid_bw: its steps do not converge).
+# Newton-Krylov sub-iterations; ~65 min on 2 cores).
 if(TARGET flexible_missile_flexible_ssp AND TARGET flexible_missile_rigid_ssp
    AND TARGET flexible_missile_rigid_bw_ssp AND TARGET flexflight)
   ff_add_command_test(aeroelastic_flexible_missile_cfd_validation

@@ -48,6 +48,7 @@ Eigen::Vector3d get3(FmuInstance& inst, const std::string& base) {
 constexpr double kXcg = 0.07;       // m from the nose (the body is 0.10641 m long)
 constexpr double kAltitude = 1000;  // m
 constexpr int kSteadyIterations = 300;
+constexpr double kDRef = 0.010641;               // m, the Flow FMU's default d_ref
 const Eigen::Vector3d kVB{1000.0, 5.0, 17.455};  // about Mach 3, alpha 1 deg, beta 0.3 deg
 
 void setup_cfd(FmuInstance& inst, int steady_iterations) {
@@ -92,8 +93,7 @@ SolverLoads solver_loads(int model) {
   const cfd::Gas gas;
   cfd::ThreadPool pool(2);
   cfd::BoundaryConditions bc(mesh, gas, w);
-  cfd::SpatialOptions sp =
-      ff::flow::test::cfd_flow_spatial_options(1, 0.010641);  // d_ref's default
+  cfd::SpatialOptions sp = ff::flow::test::cfd_flow_spatial_options(1, kDRef);
   if (viscous)
     sp.viscous = model == 1 ? cfd::ViscousModel::Laminar : cfd::ViscousModel::SpalartAllmaras;
   cfd::SolverOptions so;
@@ -155,8 +155,7 @@ TEST(FlowCfd, LimiterLengthDefaultsToTheReferenceDiameter) {
     loads << get3(inst, "F_B"), get3(inst, "M_B");
     return loads;
   };
-  const auto by_default = steady_loads(-1.0), d_ref = steady_loads(0.010641),
-             far = steady_loads(0.23);
+  const auto by_default = steady_loads(-1.0), d_ref = steady_loads(kDRef), far = steady_loads(0.23);
   const double moved = (far - by_default).norm() / by_default.norm();
   std::printf("limiter length d_ref vs 0.23 m: loads differ by %.2e (relative)\n", moved);
   EXPECT_EQ(by_default, d_ref);
